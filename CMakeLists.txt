@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(emotionize VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(EMOTIONIZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EMOTIONIZE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(EMOTIONIZE_TESTS "Build the test suite" ON)
+option(EMOTIONIZE_BENCH "Build the benchmarks" ON)
+
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(EMOTIONIZE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the shipped emotion profiles live; the executable also looks next to itself.
+set(EMOTIONIZE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+include(cmake/modules.cmake)
+
+# One static library per src/ folder, in data-flow order; each links the ones it builds on.
+emotionize_module(core)
+target_link_libraries(emotionize_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_compile_definitions(emotionize_core PUBLIC
+  EMOTIONIZE_VERSION="${PROJECT_VERSION}"
+  EMOTIONIZE_SHIPPED_EMOTIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/emotions")
+emotionize_module(io core)
+target_link_libraries(emotionize_io PUBLIC TinyGLTF::TinyGLTF spdlog::spdlog)
+emotionize_module(mapping core)
+emotionize_module(segment mapping)
+emotionize_module(emotion segment)
+emotionize_module(modify emotion)
+emotionize_module(pipeline io modify)
+target_link_libraries(emotionize_pipeline PUBLIC spdlog::spdlog)
+
+add_executable(emotionize src/cli/main.cpp)
+file(GLOB EMOTIONIZE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+list(REMOVE_ITEM EMOTIONIZE_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp")
+target_sources(emotionize PRIVATE ${EMOTIONIZE_CLI_SOURCES})
+target_link_libraries(emotionize PRIVATE emotionize_pipeline CLI11::CLI11 spdlog::spdlog)
+
+if(EMOTIONIZE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EMOTIONIZE_BENCH)
+  add_subdirectory(bench)
+endif()
+if(EMOTIONIZE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks are added by the speed sections of the issues.

@@ -1,0 +1,1 @@
+// Lets a module library build while its folder holds headers only.

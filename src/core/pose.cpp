@@ -1,0 +1,53 @@
+#include "core/pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace emotionize {
+
+void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
+                  std::vector<Transform>& model) {
+  model.resize(local.size());
+  for (size_t i = 0; i < local.size(); ++i) {
+    const int parent = skeleton.parents[i];
+    model[i] = parent < 0 ? local[i] : model[parent] * local[i];
+  }
+}
+
+std::span<const Transform> framePose(const Clip& clip, int frame) {
+  return {clip.frames.data() + static_cast<size_t>(frame) * clip.jointCount(),
+          static_cast<size_t>(clip.jointCount())};
+}
+
+std::vector<Transform> modelPose(const Clip& clip, int frame) {
+  std::vector<Transform> model;
+  localToModel(clip.skeleton, framePose(clip, frame), model);
+  return model;
+}
+
+std::vector<glm::vec3> modelPositions(const Clip& clip) {
+  std::vector<glm::vec3> positions;
+  positions.reserve(clip.frames.size());
+  std::vector<Transform> model;
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    localToModel(clip.skeleton, framePose(clip, k), model);
+    for (const Transform& t : model) {
+      positions.push_back(t.translation);
+    }
+  }
+  return positions;
+}
+
+void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out) {
+  const int last = clip.frameCount() - 1;
+  const double clamped = std::clamp(frame, 0.0, static_cast<double>(last));
+  const int k0 = std::min(static_cast<int>(std::floor(clamped)), last);
+  const int k1 = std::min(k0 + 1, last);
+  const auto t = static_cast<float>(clamped - k0);
+  out.resize(clip.jointCount());
+  for (int j = 0; j < clip.jointCount(); ++j) {
+    out[j] = t == 0.0F ? clip.local(k0, j) : interpolate(clip.local(k0, j), clip.local(k1, j), t);
+  }
+}
+
+} // namespace emotionize

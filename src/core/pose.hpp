@@ -1,0 +1,31 @@
+#pragma once
+// Forward kinematics and sampling over a Clip.
+//
+// Space: "local" transforms are relative to the parent joint (as stored in a Clip); "model"
+// transforms are relative to the clip's origin (the world of the file, metres, +Y up).
+
+#include <span>
+#include <vector>
+
+#include "core/clip.hpp"
+
+namespace emotionize {
+
+// model[i] = model[parent[i]] * local[i], in one forward pass (parents precede children).
+void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
+                  std::vector<Transform>& model);
+
+// The local pose of one frame, as a view into the clip.
+[[nodiscard]] std::span<const Transform> framePose(const Clip& clip, int frame);
+
+// Model-space transforms of every joint at one frame.
+[[nodiscard]] std::vector<Transform> modelPose(const Clip& clip, int frame);
+
+// Model-space positions of every joint at every frame: positions[k * jointCount + j].
+[[nodiscard]] std::vector<glm::vec3> modelPositions(const Clip& clip);
+
+// The local pose at `frame` (fractional, in frames since the clip's start), interpolating
+// between the neighbouring samples; clamped to the clip's range.
+void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out);
+
+} // namespace emotionize

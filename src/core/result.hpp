@@ -1,0 +1,73 @@
+#pragma once
+// Errors are values at module boundaries. An Error says where it happened (a file with line and
+// column, a JSON path, a clip and joint) and what was expected; only main() turns it into a log
+// line and an exit code. g++ 12 in C++20 has no std::expected, so Result is a small stand-in.
+
+#include <cassert>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace emotionize {
+
+struct Error {
+  std::string where; // "walk.bvh:14:9", "walk.gltf: animations[2].samplers[0].output", "/range/A"
+  std::string what;  // "expected a channel count"
+
+  // "where: what", or just "what" when there is no location.
+  [[nodiscard]] std::string message() const { return where.empty() ? what : where + ": " + what; }
+};
+
+template <class T> class [[nodiscard]] Result {
+public:
+  Result(T value) : state_(std::move(value)) {}     // NOLINT: implicit by design
+  Result(Error error) : state_(std::move(error)) {} // NOLINT: implicit by design
+
+  [[nodiscard]] bool ok() const { return state_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+
+  T& value() & {
+    assert(ok());
+    return std::get<0>(state_);
+  }
+  const T& value() const& {
+    assert(ok());
+    return std::get<0>(state_);
+  }
+  T&& value() && {
+    assert(ok());
+    return std::get<0>(std::move(state_));
+  }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+
+  [[nodiscard]] const Error& error() const {
+    assert(!ok());
+    return std::get<1>(state_);
+  }
+
+private:
+  std::variant<T, Error> state_;
+};
+
+// Result of an operation that yields nothing but may fail.
+class [[nodiscard]] Status {
+public:
+  Status() = default;
+  Status(Error error) : error_(std::move(error)), failed_(true) {} // NOLINT: implicit by design
+
+  [[nodiscard]] bool ok() const { return !failed_; }
+  explicit operator bool() const { return ok(); }
+  [[nodiscard]] const Error& error() const {
+    assert(failed_);
+    return error_;
+  }
+
+private:
+  Error error_;
+  bool failed_ = false;
+};
+
+} // namespace emotionize

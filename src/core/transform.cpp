@@ -1,0 +1,71 @@
+#include "core/transform.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace emotionize {
+
+Transform Transform::operator*(const Transform& child) const {
+  Transform out;
+  out.translation = apply(child.translation);
+  out.rotation = glm::normalize(rotation * child.rotation);
+  out.scale = scale * child.scale;
+  return out;
+}
+
+glm::vec3 Transform::apply(const glm::vec3& point) const {
+  return translation + rotation * (scale * point);
+}
+
+glm::mat4 Transform::matrix() const {
+  glm::mat4 m = glm::mat4_cast(rotation);
+  m[0] *= scale.x;
+  m[1] *= scale.y;
+  m[2] *= scale.z;
+  m[3] = glm::vec4(translation, 1.0F);
+  return m;
+}
+
+glm::quat quatFromXyzw(const std::array<float, 4>& xyzw) {
+  return {xyzw[3], xyzw[0], xyzw[1], xyzw[2]};
+}
+
+std::array<float, 4> quatToXyzw(const glm::quat& q) {
+  return {q.x, q.y, q.z, q.w};
+}
+
+glm::quat alignHemisphere(const glm::quat& q, const glm::quat& reference) {
+  return glm::dot(q, reference) < 0.0F ? -q : q;
+}
+
+Transform transformFromMatrix(const glm::mat4& m) {
+  Transform out;
+  out.translation = glm::vec3(m[3]);
+  glm::vec3 axes[3] = {glm::vec3(m[0]), glm::vec3(m[1]), glm::vec3(m[2])};
+  out.scale = {glm::length(axes[0]), glm::length(axes[1]), glm::length(axes[2])};
+  // A mirroring matrix has a negative determinant: put the sign on one scale axis.
+  if (glm::dot(glm::cross(axes[0], axes[1]), axes[2]) < 0.0F) {
+    out.scale.x = -out.scale.x;
+  }
+  glm::mat3 rotation;
+  for (int i = 0; i < 3; ++i) {
+    rotation[i] = out.scale[i] != 0.0F ? axes[i] / out.scale[i] : glm::vec3(0.0F);
+  }
+  out.rotation = glm::normalize(glm::quat_cast(rotation));
+  return out;
+}
+
+Transform interpolate(const Transform& a, const Transform& b, float t) {
+  Transform out;
+  out.translation = glm::mix(a.translation, b.translation, t);
+  out.scale = glm::mix(a.scale, b.scale, t);
+  out.rotation = glm::normalize(glm::slerp(a.rotation, alignHemisphere(b.rotation, a.rotation), t));
+  return out;
+}
+
+float angleBetween(const glm::quat& a, const glm::quat& b) {
+  const float d = std::min(1.0F, std::abs(glm::dot(a, b)));
+  return 2.0F * std::acos(d);
+}
+
+} // namespace emotionize

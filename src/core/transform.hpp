@@ -1,0 +1,47 @@
+#pragma once
+// Rigid transform with scale, the unit of every joint pose in emotionize.
+//
+// Space: a Transform maps points of a child's space into its parent's space:
+//   p_parent = translation + rotation * (scale * p_child).
+// Units: metres, unit quaternions. Axes: right-handed, +Y up (glTF's convention).
+// Quaternion storage follows GLM: glm::quat(w, x, y, z). glTF and most files store
+// [x, y, z, w]; convert only through quatFromXyzw / quatToXyzw below.
+
+#include <array>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace emotionize {
+
+struct Transform {
+  glm::vec3 translation{0.0F};
+  glm::quat rotation{1.0F, 0.0F, 0.0F, 0.0F};
+  glm::vec3 scale{1.0F};
+
+  // parent * child: the child's transform expressed in the parent's parent space.
+  // Exact for uniform scale; non-uniform scale with rotated children is approximated the way
+  // glTF and ozz do (scale is not sheared).
+  [[nodiscard]] Transform operator*(const Transform& child) const;
+  [[nodiscard]] glm::vec3 apply(const glm::vec3& point) const;
+  [[nodiscard]] glm::mat4 matrix() const;
+};
+
+[[nodiscard]] glm::quat quatFromXyzw(const std::array<float, 4>& xyzw);
+[[nodiscard]] std::array<float, 4> quatToXyzw(const glm::quat& q);
+
+// q or -q, whichever lies in the same hemisphere as `reference` (dot >= 0), so that
+// interpolation between consecutive samples takes the short way.
+[[nodiscard]] glm::quat alignHemisphere(const glm::quat& q, const glm::quat& reference);
+
+// Decomposes a TRS matrix (no shear). Rotation is normalized.
+[[nodiscard]] Transform transformFromMatrix(const glm::mat4& m);
+
+// Interpolation between two poses: lerp for translation and scale, shortest-arc slerp for
+// rotation.
+[[nodiscard]] Transform interpolate(const Transform& a, const Transform& b, float t);
+
+// Angle in radians of the rotation between two unit quaternions, in [0, pi].
+[[nodiscard]] float angleBetween(const glm::quat& a, const glm::quat& b);
+
+} // namespace emotionize

@@ -1,0 +1,38 @@
+#pragma once
+// Periods and foot contacts of one clip: what the segmenter finds and the modifiers use.
+//
+// Frames are indices into the source clip. Periods cover the clip in order without overlap:
+// periods[0].start_frame == 0, periods[i].end_frame == periods[i + 1].start_frame, and the
+// last period ends at frameCount - 1 (boundaries are shared instants, so the time intervals
+// [start, end] tile the clip). A clip with one frame has one period [0, 0].
+
+#include <vector>
+
+#include "mapping/humanoid_role.hpp"
+
+namespace emotionize {
+
+enum class PeriodCategory { outgoing, incoming, hold };
+
+struct Period {
+  int start_frame = 0;
+  int end_frame = 0;
+  PeriodCategory category = PeriodCategory::hold;
+  float peak_speed_mps = 0.0F; // of the main end effector, relative to the body
+  float path_length_m = 0.0F;  // of the main end effector, relative to the body
+};
+
+// A planted foot: frames start_frame..end_frame inclusive.
+struct FootContact {
+  Side side = Side::left;
+  int start_frame = 0;
+  int end_frame = 0;
+};
+
+struct Segmentation {
+  Role main_effector = Role::rightHand;
+  std::vector<Period> periods;
+  std::vector<FootContact> contacts;
+};
+
+} // namespace emotionize

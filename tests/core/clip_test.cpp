@@ -1,0 +1,79 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/clip.hpp"
+#include "core/pose.hpp"
+
+namespace emotionize {
+namespace {
+
+Clip twoJointClip() {
+  Clip clip;
+  clip.name = "arm";
+  clip.fps = 10.0;
+  clip.skeleton.add("root", -1, Transform{});
+  clip.skeleton.add("tip", 0, Transform{{1.0F, 0.0F, 0.0F}});
+  clip.resizeFrames(3);
+  return clip;
+}
+
+TEST(Clip, ValidClipHasNoProblem) {
+  const Clip clip = twoJointClip();
+  EXPECT_EQ(clip.frameCount(), 3);
+  EXPECT_DOUBLE_EQ(clip.duration(), 0.2);
+  EXPECT_FALSE(clip.validate().has_value());
+}
+
+TEST(Clip, TimeIsComputedFromFrameIndex) {
+  Clip clip = twoJointClip();
+  clip.fps = 30.0;
+  clip.start_time_s = 1.5;
+  EXPECT_DOUBLE_EQ(clip.timeOf(30), 2.5);
+}
+
+TEST(Clip, ValidateNamesNonUnitQuaternion) {
+  Clip clip = twoJointClip();
+  clip.local(1, 1).rotation = glm::quat(2.0F, 0.0F, 0.0F, 0.0F);
+  const auto problem = clip.validate();
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(*problem, "frame 1, joint 'tip': rotation is not a unit quaternion (length 2.000000)");
+}
+
+TEST(Clip, ValidateNamesHemisphereFlipAndMakeContinuousFixesIt) {
+  Clip clip = twoJointClip();
+  clip.local(2, 0).rotation = -clip.local(1, 0).rotation;
+  ASSERT_TRUE(clip.validate().has_value());
+  EXPECT_NE(clip.validate()->find("flips hemisphere"), std::string::npos);
+  clip.makeHemisphereContinuous();
+  EXPECT_FALSE(clip.validate().has_value());
+}
+
+TEST(Clip, ValidateRejectsParentAfterChild) {
+  Clip clip = twoJointClip();
+  clip.skeleton.parents[0] = 1;
+  ASSERT_TRUE(clip.validate().has_value());
+  EXPECT_NE(clip.validate()->find("joint 'root' has parent 1"), std::string::npos);
+}
+
+TEST(Pose, ForwardKinematicsComposesParentRotation) {
+  Clip clip = twoJointClip();
+  clip.local(1, 0).rotation = glm::angleAxis(glm::radians(90.0F), glm::vec3(0, 1, 0));
+  const std::vector<glm::vec3> positions = modelPositions(clip);
+  const glm::vec3 tip = positions[1 * 2 + 1];
+  EXPECT_NEAR(tip.x, 0.0F, 1e-6F);
+  EXPECT_NEAR(tip.z, -1.0F, 1e-6F);
+}
+
+TEST(Pose, SamplingInterpolatesBetweenFrames) {
+  Clip clip = twoJointClip();
+  clip.local(1, 0).translation = {2.0F, 0.0F, 0.0F};
+  std::vector<Transform> pose;
+  sampleLocalPose(clip, 0.5, pose);
+  EXPECT_FLOAT_EQ(pose[0].translation.x, 1.0F);
+  sampleLocalPose(clip, 10.0, pose); // clamped to the last frame
+  EXPECT_FLOAT_EQ(pose[0].translation.x, 0.0F);
+}
+
+} // namespace
+} // namespace emotionize
