@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/clip.hpp"
@@ -22,6 +23,9 @@ struct MotionFile {
   // every clip has the same skeleton: one joint per node of the document.
   std::vector<Clip> clips;
   std::shared_ptr<const GltfSource> gltf; // null for BVH input
+  // What the reader decided on the user's behalf (units detected, sampling rate chosen, ...),
+  // one sentence each, for the caller to log.
+  std::vector<std::string> notes;
 };
 
 } // namespace emotionize
