@@ -31,6 +31,7 @@ struct FootContact {
 
 struct Segmentation {
   Role main_effector = Role::rightHand;
+  int main_effector_joint = -1; // the skeleton joint playing main_effector, -1 when unmapped
   std::vector<Period> periods;
   std::vector<FootContact> contacts;
 };
