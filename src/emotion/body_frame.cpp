@@ -1,0 +1,38 @@
+#include "emotion/body_frame.hpp"
+
+namespace emotionize {
+
+glm::quat modelRotation(const Clip& clip, int frame, int joint) {
+  glm::quat rotation{1.0F, 0.0F, 0.0F, 0.0F};
+  for (int j = joint; j >= 0; j = clip.skeleton.parents[j]) {
+    rotation = clip.local(frame, j).rotation * rotation;
+  }
+  return glm::normalize(rotation);
+}
+
+glm::quat twistAbout(const glm::quat& q, const glm::vec3& axis) {
+  const glm::vec3 v(q.x, q.y, q.z);
+  const glm::vec3 along = glm::dot(v, axis) * axis;
+  const glm::quat twist(q.w, along.x, along.y, along.z);
+  const float length = glm::length(twist);
+  // A half-turn swing leaves no twist to speak of: keep the heading.
+  return length < 1e-6F ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : twist / length;
+}
+
+std::vector<FrameAxes> characterAxesOverTime(const Clip& clip, const HumanoidMapping& mapping) {
+  const CharacterFrame& frame = mapping.frame;
+  const FrameAxes start{frame.right, frame.up, frame.forward};
+  std::vector<FrameAxes> axes(static_cast<size_t>(clip.frameCount()), start);
+  const int hips = mapping.joint(Role::hips);
+  if (hips < 0 || hips >= clip.jointCount() || clip.frameCount() == 0) {
+    return axes;
+  }
+  const glm::quat first = modelRotation(clip, 0, hips);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const glm::quat turn = twistAbout(modelRotation(clip, k, hips) * glm::inverse(first), frame.up);
+    axes[k] = {turn * frame.right, frame.up, turn * frame.forward};
+  }
+  return axes;
+}
+
+} // namespace emotionize

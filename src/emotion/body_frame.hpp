@@ -1,0 +1,36 @@
+#pragma once
+// The character frame over time. HumanoidMapping::frame gives the character's axes (model
+// space) at the start of the clip; when the character turns, "forward" and "right" turn with
+// it. Posture offsets and posture measurements use these per-frame axes so a bent head stays
+// bent forward on a curved walk.
+//
+// Heading: the twist about `up` of the hips' model rotation relative to frame 0. Without a
+// mapped hips joint the axes stay fixed.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "core/clip.hpp"
+#include "mapping/humanoid_mapping.hpp"
+
+namespace emotionize {
+
+struct FrameAxes {
+  glm::vec3 right{-1.0F, 0.0F, 0.0F};
+  glm::vec3 up{0.0F, 1.0F, 0.0F};
+  glm::vec3 forward{0.0F, 0.0F, 1.0F};
+};
+
+// One entry per frame of `clip`.
+[[nodiscard]] std::vector<FrameAxes> characterAxesOverTime(const Clip& clip,
+                                                           const HumanoidMapping& mapping);
+
+// The model-space rotation of `joint` at `frame` (its ancestors composed).
+[[nodiscard]] glm::quat modelRotation(const Clip& clip, int frame, int joint);
+
+// The part of `q` that rotates about the unit `axis` (swing-twist decomposition).
+[[nodiscard]] glm::quat twistAbout(const glm::quat& q, const glm::vec3& axis);
+
+} // namespace emotionize

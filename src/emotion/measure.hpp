@@ -1,0 +1,48 @@
+#pragma once
+// Measurements of a clip in the domains the modifiers control, and their change between two
+// clips (a neutral input and an emotional variant, or two takes). They look only at the clips
+// (with their mappings and segmentations), never at profile parameters, so a report built from
+// them tells what a modifier did rather than what it was asked to do.
+//
+// All measures are insensitive to how time is distributed inside a period (a time warp changes
+// tempo, not range or posture):
+// - tempo: duration, and the main end effector's mean speed (body-space path length /
+//   duration);
+// - range: per category (A, B, C), the angular extent of each mapped joint's local rotation
+//   within each period (the angle between the two poses furthest apart, found by a double
+//   sweep), averaged over joints and periods; and the hips' vertical extent per period;
+// - posture: the mean pitch (positive forward) and roll (positive to the character's right)
+//   of the head's direction and of the upper spine's direction (top spine joint to neck) in
+//   the character frame turned with the hips (emotion/body_frame.hpp), degrees.
+
+#include <array>
+
+#include <nlohmann/json.hpp>
+
+#include "core/clip.hpp"
+#include "mapping/humanoid_mapping.hpp"
+#include "segment/segmentation.hpp"
+
+namespace emotionize {
+
+struct ClipMeasurements {
+  double duration_s = 0.0;
+  double effector_speed_mps = 0.0;
+  std::array<double, 3> range_extent_deg{}; // by RangeCategory; 0 when no joint is mapped
+  double bounce_extent_m = 0.0;
+  double head_pitch_deg = 0.0;
+  double head_roll_deg = 0.0;
+  double spine_pitch_deg = 0.0;
+  double spine_roll_deg = 0.0;
+};
+
+// `segmentation` must tile `clip`'s frames (as segmentClip's output does).
+[[nodiscard]] ClipMeasurements measureClip(const Clip& clip, const HumanoidMapping& mapping,
+                                           const Segmentation& segmentation);
+
+// The report's "measured" object: before, after and their ratio (range, tempo) or difference
+// (posture angles). A ratio with a zero denominator is null.
+[[nodiscard]] nlohmann::ordered_json compareMeasurements(const ClipMeasurements& before,
+                                                         const ClipMeasurements& after);
+
+} // namespace emotionize

@@ -1,0 +1,97 @@
+#pragma once
+// An emotion profile: the settings of the three modifiers (range, posture, speed) plus where
+// the numbers came from. Profiles are data (emotions/*.json, parsed strictly by
+// emotion/profile_parser.hpp); every field's key, default, unit and allowed range is listed
+// once in emotion/profile_schema.hpp, from which emotions/REFERENCE.md is generated.
+//
+// Identity: the default-constructed settings change nothing (factors 1, offsets 0,
+// sharpness 0). scaleIntensity() moves every parameter away from its identity value.
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mapping/humanoid_role.hpp"
+#include "segment/segmentation.hpp"
+
+namespace emotionize {
+
+// Speed: thesis equation 5. Each period's new duration = old / (tempo_factor × the factor of
+// its category); within the period the time warp is shaped by acceleration_sharpness.
+struct SpeedSettings {
+  double tempo_factor = 1.0;    // > 1 faster
+  double outgoing_factor = 1.0; // extra factor for periods moving away from the body
+  double incoming_factor = 1.0; // ... towards the body
+  double hold_factor = 1.0;     // ... nearly still
+  // -1 sustained (even effector velocity), 0 as captured, +1 sudden (velocity peaks sharpened).
+  double acceleration_sharpness = 0.0;
+
+  [[nodiscard]] double factorFor(PeriodCategory category) const;
+};
+
+// Range: each mapped joint's rotation about its period's mean pose is scaled by the factor of
+// its range category (A, B, C: roleInfo(role).category), or by its per-role override.
+struct RangeSettings {
+  double scale_A = 1.0;
+  double scale_B = 1.0;
+  double scale_C = 1.0;
+  std::array<std::optional<double>, kRoleCount> role_scale{}; // overrides, by Role
+  double bounce_scale = 1.0; // vertical hips motion about its period mean height
+
+  [[nodiscard]] double scaleFor(Role role) const;
+};
+
+// Posture: offsets in the character frame, degrees. pitch about the right axis (positive bends
+// forward), yaw about up (positive turns to the character's left; on shoulders and upper arms
+// positive moves the limb forward), roll about forward (positive tilts to the character's
+// right; on shoulders and upper arms positive lifts the limb away from the body). Left and
+// right limbs are mirrored so a positive value means the same anatomically on both sides.
+struct PostureOffset {
+  double pitch_deg = 0.0;
+  double yaw_deg = 0.0;
+  double roll_deg = 0.0;
+  // Keeps the orientation of the group's children (outside the group) as it was before this
+  // offset: the thesis's Orientation_child · Mod⁻¹.
+  bool compensate_children = false;
+
+  [[nodiscard]] bool isIdentity() const {
+    return pitch_deg == 0.0 && yaw_deg == 0.0 && roll_deg == 0.0;
+  }
+};
+
+enum class PostureGroup { spine, chest, neck, head, shoulders, upper_arms };
+inline constexpr int kPostureGroupCount = 6;
+
+[[nodiscard]] std::string_view postureGroupName(PostureGroup group); // "upper_arms"
+// The roles a group's offset is spread over, in the order listed; a group applies to those
+// of them the rig maps. spine: spine, chest, upperChest; chest: chest, upperChest.
+[[nodiscard]] std::vector<Role> postureGroupRoles(PostureGroup group);
+
+struct PostureSettings {
+  std::array<PostureOffset, kPostureGroupCount> groups{};
+
+  [[nodiscard]] const PostureOffset& operator[](PostureGroup g) const {
+    return groups[static_cast<int>(g)];
+  }
+  [[nodiscard]] PostureOffset& operator[](PostureGroup g) { return groups[static_cast<int>(g)]; }
+};
+
+struct EmotionProfile {
+  std::string name;
+  std::string description;
+  std::string source;         // provenance: the study, data or person the numbers come from
+  std::filesystem::path file; // where it was loaded from; empty when parsed from a string
+  SpeedSettings speed;
+  RangeSettings range;
+  PostureSettings posture;
+};
+
+// 0 gives the identity, 1 the profile as it is, 2 exaggerates: multiplicative factors become
+// factor^intensity, additive values (degrees, sharpness) value × intensity. Flags and texts
+// are kept.
+[[nodiscard]] EmotionProfile scaleIntensity(const EmotionProfile& profile, double intensity);
+
+} // namespace emotionize
