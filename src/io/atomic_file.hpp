@@ -1,0 +1,19 @@
+#pragma once
+// Writing a whole file so that readers only ever see the old content or the complete new one.
+//
+// The bytes go to an unnamed temporary file in the target's folder (Linux O_TMPFILE; a hidden
+// ".<name>.tmp-<pid>-<n>" file where the file system lacks it), are flushed to disk, and are
+// then renamed over `path`. A failed, interrupted or killed write leaves no partial file under
+// `path` (and, with O_TMPFILE, no temporary file either); an existing file at `path` is replaced
+// atomically. The folder must exist. Errors name the path and the system's reason.
+
+#include <filesystem>
+#include <span>
+
+#include "core/result.hpp"
+
+namespace emotionize {
+
+Status writeFileAtomically(const std::filesystem::path& path, std::span<const unsigned char> bytes);
+
+} // namespace emotionize

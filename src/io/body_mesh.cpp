@@ -1,0 +1,87 @@
+#include "io/body_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/pose.hpp"
+
+namespace emotionize {
+namespace {
+
+constexpr float kMinBoneLength_m = 0.01F;
+constexpr int kSides = 6;
+// Where along the bone the capsule reaches its full radius, from either end.
+constexpr float kShoulder = 0.15F;
+
+// Two unit vectors perpendicular to `axis` and to each other, with cross(u, v) == axis.
+void perpendicularBasis(const glm::vec3& axis, glm::vec3& u, glm::vec3& v) {
+  const glm::vec3 a = std::abs(axis.x) < 0.9F ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  u = glm::normalize(glm::cross(a, axis));
+  v = glm::cross(axis, u);
+}
+
+void addCapsule(BodyMesh& mesh, const glm::vec3& head, const glm::vec3& tail, std::uint16_t joint) {
+  const glm::vec3 bone = tail - head;
+  const float length = glm::length(bone);
+  const glm::vec3 axis = bone / length;
+  const float radius = std::clamp(0.12F * length, 0.005F, 0.05F);
+  glm::vec3 u;
+  glm::vec3 v;
+  perpendicularBasis(axis, u, v);
+
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  auto addVertex = [&](const glm::vec3& position, const glm::vec3& normal) {
+    mesh.positions.push_back(position);
+    mesh.normals.push_back(glm::normalize(normal));
+    mesh.joints.push_back(joint);
+  };
+  addVertex(head, -axis);
+  addVertex(tail, axis);
+  // Two rings of kSides vertices: ring 0 near the head, ring 1 near the tail.
+  for (int ring = 0; ring < 2; ++ring) {
+    const float along = ring == 0 ? kShoulder : 1.0F - kShoulder;
+    const glm::vec3 centre = head + bone * along;
+    for (int side = 0; side < kSides; ++side) {
+      const float angle = 2.0F * std::numbers::pi_v<float> * static_cast<float>(side) / kSides;
+      const glm::vec3 radial = std::cos(angle) * u + std::sin(angle) * v;
+      addVertex(centre + radius * radial, radial);
+    }
+  }
+  auto ringVertex = [&](int ring, int side) {
+    return base + 2U + static_cast<std::uint32_t>(ring * kSides + side % kSides);
+  };
+  for (int side = 0; side < kSides; ++side) {
+    // Head cap, seen from -axis; tail cap, seen from +axis; then the side quad.
+    mesh.indices.insert(mesh.indices.end(), {base, ringVertex(0, side + 1), ringVertex(0, side)});
+    mesh.indices.insert(mesh.indices.end(),
+                        {base + 1U, ringVertex(1, side), ringVertex(1, side + 1)});
+    const std::uint32_t a = ringVertex(0, side);
+    const std::uint32_t b = ringVertex(0, side + 1);
+    const std::uint32_t c = ringVertex(1, side + 1);
+    const std::uint32_t d = ringVertex(1, side);
+    mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+  }
+}
+
+} // namespace
+
+BodyMesh buildBodyMesh(const Skeleton& skeleton) {
+  std::vector<Transform> model;
+  localToModel(skeleton, skeleton.rest, model);
+  BodyMesh mesh;
+  for (int joint = 0; joint < skeleton.size(); ++joint) {
+    const int parent = skeleton.parents[joint];
+    if (parent < 0) {
+      continue;
+    }
+    const glm::vec3 head = model[parent].translation;
+    const glm::vec3 tail = model[joint].translation;
+    if (glm::length(tail - head) > kMinBoneLength_m) {
+      addCapsule(mesh, head, tail, static_cast<std::uint16_t>(parent));
+    }
+  }
+  return mesh;
+}
+
+} // namespace emotionize

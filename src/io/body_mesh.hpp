@@ -1,0 +1,31 @@
+#pragma once
+// A procedural body for a skeleton that comes without one (BVH input), so any glTF viewer shows
+// a figure: one low-poly capsule (a hexagonal prism with pointed ends) per bone.
+//
+// A bone is a joint with a parent whose rest position lies more than 1 cm from the parent's.
+// Its capsule runs from the parent's position to the joint's, has a radius proportional to its
+// length (clamped to 0.5..5 cm), and is skinned rigidly (weight 1) to the parent joint, which is
+// the joint that carries the bone's rotation.
+// Space: model space of the rest pose (the bind pose), metres, +Y up. Triangles wind
+// counter-clockwise seen from outside; normals are unit length and point outwards.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/skeleton.hpp"
+
+namespace emotionize {
+
+struct BodyMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<std::uint16_t> joints;  // one skin joint (= skeleton joint index) per vertex
+  std::vector<std::uint32_t> indices; // three per triangle
+};
+
+// Empty when the skeleton has no bone longer than 1 cm.
+[[nodiscard]] BodyMesh buildBodyMesh(const Skeleton& skeleton);
+
+} // namespace emotionize

@@ -1,0 +1,254 @@
+#include "io/gltf_source_rewrite.hpp"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <string>
+
+namespace emotionize {
+namespace {
+
+namespace tg = tinygltf;
+
+// Every accessor index the document holds outside extension objects: meshes, morph targets,
+// skins and the animations currently in the model.
+template <class Visit> void forEachAccessorRef(tg::Model& model, Visit&& visit) {
+  for (tg::Mesh& mesh : model.meshes) {
+    for (tg::Primitive& primitive : mesh.primitives) {
+      for (auto& attribute : primitive.attributes) {
+        visit(attribute.second);
+      }
+      visit(primitive.indices);
+      for (auto& target : primitive.targets) {
+        for (auto& attribute : target) {
+          visit(attribute.second);
+        }
+      }
+    }
+  }
+  for (tg::Skin& skin : model.skins) {
+    visit(skin.inverseBindMatrices);
+  }
+  for (tg::Animation& animation : model.animations) {
+    for (tg::AnimationSampler& sampler : animation.samplers) {
+      visit(sampler.input);
+      visit(sampler.output);
+    }
+  }
+}
+
+// Every buffer view index outside extension objects: accessors (sparse parts too) and images.
+template <class Visit> void forEachBufferViewRef(tg::Model& model, Visit&& visit) {
+  for (tg::Accessor& accessor : model.accessors) {
+    visit(accessor.bufferView);
+    if (accessor.sparse.isSparse) {
+      visit(accessor.sparse.indices.bufferView);
+      visit(accessor.sparse.values.bufferView);
+    }
+  }
+  for (tg::Image& image : model.images) {
+    visit(image.bufferView);
+  }
+}
+
+// Marks which indices in [0, count) are referenced; out-of-range and -1 references are ignored.
+template <class ForEach>
+std::vector<bool> referenced(tg::Model& model, size_t count, ForEach each) {
+  std::vector<bool> used(count, false);
+  each(model, [&](int& index) {
+    if (index >= 0 && static_cast<size_t>(index) < count) {
+      used[index] = true;
+    }
+  });
+  return used;
+}
+
+// Keeps the elements marked in `keep` and renumbers the references to them.
+template <class T, class ForEach>
+void compact(tg::Model& model, std::vector<T>& items, const std::vector<bool>& keep, ForEach each) {
+  std::vector<int> newIndex(items.size(), -1);
+  std::vector<T> kept;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (keep[i]) {
+      newIndex[i] = static_cast<int>(kept.size());
+      kept.push_back(std::move(items[i]));
+    }
+  }
+  items = std::move(kept);
+  each(model, [&](int& index) {
+    if (index >= 0 && static_cast<size_t>(index) < newIndex.size()) {
+      index = newIndex[index];
+    }
+  });
+}
+
+const auto accessorRefs = [](tg::Model& model, auto&& visit) { forEachAccessorRef(model, visit); };
+const auto bufferViewRefs = [](tg::Model& model, auto&& visit) {
+  forEachBufferViewRef(model, visit);
+};
+
+bool holdsIndicesInExtensions(const tg::Model& model) {
+  static const std::array<const char*, 4> kExtensions = {
+      "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_meshopt_compression",
+      "EXT_mesh_gpu_instancing"};
+  return std::any_of(
+      model.extensionsUsed.begin(), model.extensionsUsed.end(), [](const std::string& used) {
+        return std::find(kExtensions.begin(), kExtensions.end(), used) != kExtensions.end();
+      });
+}
+
+// The source animation clip `name` came from: by name, else by the reader's "animation<k>".
+int matchingAnimation(const std::vector<tg::Animation>& animations, const std::string& name,
+                      const std::vector<bool>& taken) {
+  for (size_t k = 0; k < animations.size(); ++k) {
+    const std::string& own = animations[k].name;
+    if (!taken[k] && (own == name || (own.empty() && name == "animation" + std::to_string(k)))) {
+      return static_cast<int>(k);
+    }
+  }
+  return -1;
+}
+
+void keepWeightsChannels(const tg::Animation& from, tg::Animation& to) {
+  std::map<int, int> samplerIndex;
+  for (const tg::AnimationChannel& channel : from.channels) {
+    if (channel.target_path != "weights" || channel.sampler < 0 ||
+        static_cast<size_t>(channel.sampler) >= from.samplers.size()) {
+      continue;
+    }
+    auto [it, added] =
+        samplerIndex.try_emplace(channel.sampler, static_cast<int>(to.samplers.size()));
+    if (added) {
+      to.samplers.push_back(from.samplers[channel.sampler]);
+    }
+    tg::AnimationChannel kept = channel;
+    kept.sampler = it->second;
+    to.channels.push_back(std::move(kept));
+  }
+}
+
+// Drops what only the replaced animations used, so the validator sees no unused objects.
+void dropReplacedAnimationData(tg::Model& model, const std::vector<tg::Animation>& replaced) {
+  const std::vector<bool> usedAccessors = referenced(model, model.accessors.size(), accessorRefs);
+  std::vector<bool> keepAccessor(model.accessors.size(), true);
+  for (const tg::Animation& animation : replaced) {
+    for (const tg::AnimationSampler& sampler : animation.samplers) {
+      for (const int index : {sampler.input, sampler.output}) {
+        if (index >= 0 && static_cast<size_t>(index) < keepAccessor.size() &&
+            !usedAccessors[index]) {
+          keepAccessor[index] = false;
+        }
+      }
+    }
+  }
+  // Views of dropped accessors are candidates; they go unless something kept still uses them.
+  std::vector<bool> candidateView(model.bufferViews.size(), false);
+  for (size_t i = 0; i < model.accessors.size(); ++i) {
+    if (keepAccessor[i]) {
+      continue;
+    }
+    const tg::Accessor& accessor = model.accessors[i];
+    for (const int view :
+         {accessor.bufferView, accessor.sparse.isSparse ? accessor.sparse.indices.bufferView : -1,
+          accessor.sparse.isSparse ? accessor.sparse.values.bufferView : -1}) {
+      if (view >= 0 && static_cast<size_t>(view) < candidateView.size()) {
+        candidateView[view] = true;
+      }
+    }
+  }
+  compact(model, model.accessors, keepAccessor, accessorRefs);
+
+  const std::vector<bool> usedViews = referenced(model, model.bufferViews.size(), bufferViewRefs);
+  std::vector<bool> keepView(model.bufferViews.size(), true);
+  for (size_t v = 0; v < keepView.size(); ++v) {
+    keepView[v] = !candidateView[v] || usedViews[v];
+  }
+  compact(model, model.bufferViews, keepView, bufferViewRefs);
+}
+
+std::string mimeTypeFromUri(const std::string& uri) {
+  const std::string extension = uri.substr(uri.find_last_of('.') + 1);
+  if (extension == "png") {
+    return "image/png";
+  }
+  if (extension == "jpg" || extension == "jpeg") {
+    return "image/jpeg";
+  }
+  if (extension == "webp") {
+    return "image/webp";
+  }
+  if (extension == "ktx2") {
+    return "image/ktx2";
+  }
+  return "";
+}
+
+// Copies every buffer view into the packed buffer, then the images' kept bytes.
+Status packBuffers(tg::Model& model, GltfBuffer& buffer) {
+  for (size_t i = 0; i < model.bufferViews.size(); ++i) {
+    tg::BufferView& view = model.bufferViews[i];
+    const bool inside = view.buffer >= 0 &&
+                        static_cast<size_t>(view.buffer) < model.buffers.size() &&
+                        view.byteOffset <= model.buffers[view.buffer].data.size() &&
+                        view.byteLength <= model.buffers[view.buffer].data.size() - view.byteOffset;
+    if (!inside) {
+      return Error{"bufferViews[" + std::to_string(i) + "]", "lies outside its buffer"};
+    }
+    const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+    const size_t offset =
+        buffer.append({data.data() + view.byteOffset, view.byteLength}, view.byteOffset);
+    view.buffer = 0;
+    view.byteOffset = offset;
+  }
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    tg::Image& image = model.images[i];
+    if (image.bufferView >= 0) {
+      continue;
+    }
+    const bool bytesKept = image.as_is && !image.image.empty();
+    const std::string mimeType =
+        image.mimeType.empty() ? mimeTypeFromUri(image.uri) : image.mimeType;
+    if (bytesKept && !mimeType.empty()) {
+      image.bufferView = buffer.addView(image.image);
+      image.mimeType = mimeType;
+      image.uri.clear();
+    } else if (image.uri.empty()) {
+      return Error{
+          "images[" + std::to_string(i) + "]",
+          "the reader kept neither the image's bytes nor its uri, so it cannot be written"};
+    }
+    image.image.clear();
+    image.as_is = false;
+  }
+  return {};
+}
+
+} // namespace
+
+Result<std::vector<tg::Animation>> rewriteSourceDocument(const GltfSource& source,
+                                                         const std::vector<Clip>& clips,
+                                                         GltfBuffer& buffer) {
+  tg::Model& model = buffer.model();
+  model = source.model;
+  const std::vector<tg::Animation> replaced = std::move(model.animations);
+  model.animations.assign(clips.size(), tg::Animation{});
+  std::vector<bool> taken(replaced.size(), false);
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const int k = matchingAnimation(replaced, clips[i].name, taken);
+    if (k >= 0) {
+      taken[k] = true;
+      keepWeightsChannels(replaced[k], model.animations[i]);
+    }
+  }
+  if (!holdsIndicesInExtensions(model)) {
+    dropReplacedAnimationData(model, replaced);
+  }
+  if (Status status = packBuffers(model, buffer); !status.ok()) {
+    return status.error();
+  }
+  std::vector<tg::Animation> animations = std::move(model.animations);
+  model.animations.clear();
+  return animations;
+}
+
+} // namespace emotionize

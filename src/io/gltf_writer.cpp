@@ -1,0 +1,341 @@
+#include "io/gltf_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include "core/pose.hpp"
+#include "io/atomic_file.hpp"
+#include "io/body_mesh.hpp"
+#include "io/gltf_document.hpp"
+#include "io/gltf_source.hpp"
+#include "io/gltf_source_rewrite.hpp"
+
+namespace emotionize {
+namespace {
+
+namespace tg = tinygltf;
+
+constexpr float kPruneTolerance = 1e-6F;
+
+bool nearlyEqual(const glm::vec3& a, const glm::vec3& b) {
+  return std::abs(a.x - b.x) <= kPruneTolerance && std::abs(a.y - b.y) <= kPruneTolerance &&
+         std::abs(a.z - b.z) <= kPruneTolerance;
+}
+
+bool nearlyEqual(const glm::quat& a, const glm::quat& b) {
+  const glm::quat c = alignHemisphere(a, b); // q and -q are the same rotation
+  return std::abs(c.w - b.w) <= kPruneTolerance && std::abs(c.x - b.x) <= kPruneTolerance &&
+         std::abs(c.y - b.y) <= kPruneTolerance && std::abs(c.z - b.z) <= kPruneTolerance;
+}
+
+enum class TrackPath { translation, rotation, scale };
+constexpr TrackPath kPaths[] = {TrackPath::translation, TrackPath::rotation, TrackPath::scale};
+
+const char* pathName(TrackPath path) {
+  switch (path) {
+  case TrackPath::translation: return "translation";
+  case TrackPath::rotation: return "rotation";
+  case TrackPath::scale: return "scale";
+  }
+  return "";
+}
+
+bool leavesRest(const Clip& clip, int joint, TrackPath path, const Transform& rest) {
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const Transform& local = clip.local(k, joint);
+    const bool same = path == TrackPath::translation
+                          ? nearlyEqual(local.translation, rest.translation)
+                      : path == TrackPath::rotation ? nearlyEqual(local.rotation, rest.rotation)
+                                                    : nearlyEqual(local.scale, rest.scale);
+    if (!same) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<float> trackValues(const Clip& clip, int joint, TrackPath path) {
+  std::vector<float> values;
+  values.reserve(static_cast<size_t>(clip.frameCount()) * 4);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const Transform& local = clip.local(k, joint);
+    if (path == TrackPath::rotation) {
+      const std::array<float, 4> xyzw = quatToXyzw(glm::normalize(local.rotation));
+      values.insert(values.end(), xyzw.begin(), xyzw.end());
+    } else {
+      const glm::vec3& v = path == TrackPath::translation ? local.translation : local.scale;
+      values.insert(values.end(), {v.x, v.y, v.z});
+    }
+  }
+  return values;
+}
+
+// Appends the clip's transform channels to `animation` (which may already hold channels, such
+// as kept morph-weights channels). Joint j drives node jointNode[j].
+void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
+                     const std::vector<int>& jointNode, tg::Animation& animation) {
+  struct Track {
+    int joint;
+    TrackPath path;
+  };
+  std::vector<Track> tracks;
+  for (int joint = 0; joint < clip.jointCount(); ++joint) {
+    const Transform rest = nodeTransform(model.nodes[jointNode[joint]]);
+    for (const TrackPath path : kPaths) {
+      if (leavesRest(clip, joint, path, rest)) {
+        tracks.push_back({joint, path});
+      }
+    }
+  }
+  if (tracks.empty() && animation.channels.empty()) {
+    tracks.push_back({0, TrackPath::rotation}); // glTF requires at least one channel
+  }
+  if (tracks.empty()) {
+    return;
+  }
+
+  std::vector<float> times(static_cast<size_t>(clip.frameCount()));
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    times[k] = static_cast<float>(clip.timeOf(k));
+  }
+  const int timeAccessor = buffer.addFloats(times, TINYGLTF_TYPE_SCALAR, GltfBuffer::withMinMax);
+
+  for (const Track& track : tracks) {
+    const int node = jointNode[track.joint];
+    if (!model.nodes[node].matrix.empty()) {
+      setNodeTransform(model.nodes[node], nodeTransform(model.nodes[node]));
+    }
+    const int type = track.path == TrackPath::rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
+    tg::AnimationSampler sampler;
+    sampler.input = timeAccessor;
+    sampler.output = buffer.addFloats(trackValues(clip, track.joint, track.path), type,
+                                      GltfBuffer::withoutMinMax);
+    sampler.interpolation = "LINEAR";
+    tg::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size());
+    channel.target_node = node;
+    channel.target_path = pathName(track.path);
+    animation.samplers.push_back(std::move(sampler));
+    animation.channels.push_back(std::move(channel));
+  }
+}
+
+std::vector<float> flatten(const std::vector<glm::vec3>& vectors) {
+  std::vector<float> values;
+  values.reserve(vectors.size() * 3);
+  for (const glm::vec3& v : vectors) {
+    values.insert(values.end(), {v.x, v.y, v.z});
+  }
+  return values;
+}
+
+Status checkClip(const Clip& clip, int index) {
+  const std::string where = "clip " + std::to_string(index) + " '" + clip.name + "'";
+  if (clip.frameCount() == 0) {
+    return Error{where, "has no frames; a glTF animation needs at least one key"};
+  }
+  if (auto problem = clip.validate()) {
+    return Error{where, *problem};
+  }
+  return {};
+}
+
+Status checkClips(const std::vector<Clip>& clips, const GltfSource* source) {
+  if (clips.empty()) {
+    return Error{"", "no clips to write"};
+  }
+  for (size_t i = 0; i < clips.size(); ++i) {
+    if (Status status = checkClip(clips[i], static_cast<int>(i)); !status.ok()) {
+      return status;
+    }
+    const Clip& clip = clips[i];
+    const std::string where = "clip " + std::to_string(i) + " '" + clip.name + "'";
+    if (source != nullptr) {
+      if (static_cast<size_t>(clip.jointCount()) != source->joint_node.size()) {
+        return Error{where, "has " + std::to_string(clip.jointCount()) +
+                                " joints, expected one per node of the source document (" +
+                                std::to_string(source->joint_node.size()) + ")"};
+      }
+    } else if (clip.skeleton.names != clips[0].skeleton.names ||
+               clip.skeleton.parents != clips[0].skeleton.parents) {
+      return Error{where, "has a different skeleton than clip 0; clips written to one document "
+                          "must share their joints"};
+    }
+  }
+  return {};
+}
+
+// The skin and body mesh for a skeleton-only document. Needs a single root, since a skin's
+// joints must share one.
+void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const Skeleton& skeleton, bool bodyMesh) {
+  const int roots =
+      static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
+  if (roots != 1) {
+    return;
+  }
+  std::vector<Transform> modelRest;
+  localToModel(skeleton, skeleton.rest, modelRest);
+  std::vector<float> inverseBind;
+  inverseBind.reserve(modelRest.size() * 16);
+  for (const Transform& t : modelRest) {
+    glm::mat4 m = glm::inverse(t.matrix());
+    m[0][3] = m[1][3] = m[2][3] = 0.0F; // exactly affine, as the validator demands
+    m[3][3] = 1.0F;
+    const float* p = &m[0][0];
+    inverseBind.insert(inverseBind.end(), p, p + 16);
+  }
+  tg::Skin skin;
+  skin.name = "skeleton";
+  skin.skeleton = 0;
+  for (int joint = 0; joint < skeleton.size(); ++joint) {
+    skin.joints.push_back(joint);
+  }
+  skin.inverseBindMatrices =
+      buffer.addFloats(inverseBind, TINYGLTF_TYPE_MAT4, GltfBuffer::withoutMinMax);
+  model.skins.push_back(std::move(skin));
+
+  if (!bodyMesh || skeleton.size() > 65536) {
+    return;
+  }
+  const BodyMesh body = buildBodyMesh(skeleton);
+  if (body.indices.empty()) {
+    return;
+  }
+  tg::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.material = 0;
+  primitive.attributes["POSITION"] =
+      buffer.addFloats(flatten(body.positions), TINYGLTF_TYPE_VEC3, GltfBuffer::withMinMax,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.attributes["NORMAL"] =
+      buffer.addFloats(flatten(body.normals), TINYGLTF_TYPE_VEC3, GltfBuffer::withoutMinMax,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.attributes["JOINTS_0"] = buffer.addJoints(body.joints, skeleton.size());
+  std::vector<float> weights(body.positions.size() * 4, 0.0F);
+  for (size_t v = 0; v < body.positions.size(); ++v) {
+    weights[v * 4] = 1.0F; // rigid: the whole weight on the bone's joint
+  }
+  primitive.attributes["WEIGHTS_0"] = buffer.addFloats(
+      weights, TINYGLTF_TYPE_VEC4, GltfBuffer::withoutMinMax, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.indices = buffer.addIndices(body.indices);
+
+  tg::Material material;
+  material.name = "body";
+  material.pbrMetallicRoughness.baseColorFactor = {0.72, 0.74, 0.78, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.8;
+  model.materials.push_back(std::move(material));
+
+  tg::Mesh mesh;
+  mesh.name = "body";
+  mesh.primitives.push_back(std::move(primitive));
+  model.meshes.push_back(std::move(mesh));
+
+  // The skinned node sits at the scene root without a transform: skinning ignores both.
+  tg::Node node;
+  node.name = "body";
+  node.mesh = 0;
+  node.skin = 0;
+  model.scenes[0].nodes.push_back(static_cast<int>(model.nodes.size()));
+  model.nodes.push_back(std::move(node));
+}
+
+// A document for clips without a source: a node per joint, a skin, maybe a body.
+void skeletonDocument(const Skeleton& skeleton, GltfBuffer& buffer, bool bodyMesh) {
+  tg::Model& model = buffer.model();
+  model.scenes.emplace_back();
+  model.defaultScene = 0;
+  for (int joint = 0; joint < skeleton.size(); ++joint) {
+    tg::Node node;
+    node.name = skeleton.names[joint];
+    setNodeTransform(node, skeleton.rest[joint]);
+    model.nodes.push_back(std::move(node));
+    const int parent = skeleton.parents[joint];
+    if (parent < 0) {
+      model.scenes[0].nodes.push_back(joint);
+    } else {
+      model.nodes[parent].children.push_back(joint);
+    }
+  }
+  addSkinAndBody(model, buffer, skeleton, bodyMesh);
+}
+
+Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer container) {
+  model.asset.version = "2.0";
+  model.asset.generator = std::string("emotionize ") + EMOTIONIZE_VERSION;
+  tg::TinyGLTF gltf;
+  // Images are never decoded: a null writer makes tinygltf keep each image's uri or bufferView.
+  gltf.SetImageWriter(nullptr, nullptr);
+  std::ostringstream stream;
+  const bool binary = container == GltfContainer::glb;
+  if (!gltf.WriteGltfSceneToStream(&model, stream, !binary, binary)) {
+    return Error{"", "tinygltf could not serialize the document"};
+  }
+  const std::string text = std::move(stream).str();
+  return std::vector<unsigned char>(text.begin(), text.end());
+}
+
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code error;
+  if (std::filesystem::exists(a, error) && std::filesystem::exists(b, error)) {
+    return std::filesystem::equivalent(a, b, error);
+  }
+  return std::filesystem::absolute(a, error).lexically_normal() ==
+         std::filesystem::absolute(b, error).lexically_normal();
+}
+
+} // namespace
+
+Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
+                                              const GltfSource* source,
+                                              const GltfWriteOptions& options) {
+  if (Status status = checkClips(clips, source); !status.ok()) {
+    return status.error();
+  }
+  tg::Model model;
+  GltfBuffer buffer(model);
+  std::vector<tg::Animation> animations;
+  std::vector<int> jointNode;
+  if (source != nullptr) {
+    Result<std::vector<tg::Animation>> kept = rewriteSourceDocument(*source, clips, buffer);
+    if (!kept.ok()) {
+      return kept.error();
+    }
+    animations = std::move(kept.value());
+    jointNode = source->joint_node;
+  } else {
+    skeletonDocument(clips[0].skeleton, buffer, options.body_mesh);
+    animations.resize(clips.size());
+    for (int joint = 0; joint < clips[0].jointCount(); ++joint) {
+      jointNode.push_back(joint);
+    }
+  }
+  for (size_t i = 0; i < clips.size(); ++i) {
+    animations[i].name = clips[i].name;
+    addClipChannels(model, buffer, clips[i], jointNode, animations[i]);
+  }
+  model.animations = std::move(animations);
+  buffer.finish();
+  return serialize(model, options.container);
+}
+
+Status writeGltf(const std::filesystem::path& out, const std::vector<Clip>& clips,
+                 const GltfSource* source, const GltfWriteOptions& options,
+                 const std::filesystem::path* protectedInput) {
+  if (protectedInput != nullptr && sameFile(out, *protectedInput)) {
+    return Error{out.string(), "refusing to write over the input file " + protectedInput->string() +
+                                   "; choose another output name or folder"};
+  }
+  Result<std::vector<unsigned char>> bytes = encodeGltf(clips, source, options);
+  if (!bytes.ok()) {
+    Error error = bytes.error();
+    error.where = error.where.empty() ? out.string() : out.string() + ": " + error.where;
+    return error;
+  }
+  return writeFileAtomically(out, bytes.value());
+}
+
+} // namespace emotionize

@@ -1,0 +1,58 @@
+#pragma once
+// Writes clips as the animations of a glTF 2.0 document (.gltf with embedded data: URIs, or .glb
+// with one binary chunk).
+//
+// With a source document (glTF input, io/gltf_source.hpp) the document is kept whole: scenes,
+// nodes, meshes, skins, materials, textures, images (bytes unchanged), morph targets,
+// extensions, extras and names. Only the animations are replaced, one per clip in order, named
+// after the clip; channel targets are the nodes the clip's joints came from
+// (source.joint_node). Morph-target "weights" channels of the source animation with the same
+// name (or the same index when the source animation had no name) are kept unchanged, since a
+// Clip does not carry them. Accessors and buffer views that only the replaced animations used
+// are dropped and all buffers are packed into one. Indices held inside extension objects are
+// not remapped, so documents whose extensions point at accessors or buffer views (Draco,
+// meshopt) are refused.
+//
+// Without a source (BVH input): one node per joint (names and rest transforms kept), one skin
+// over all joints with inverse bind matrices of the rest pose, and unless !body_mesh a
+// procedural body (io/body_mesh.hpp) on an untransformed root node, so viewers show a figure.
+// All clips must share the first clip's skeleton.
+//
+// Animation rules: per clip one time accessor (times = clip.timeOf(k), with min/max) shared by
+// its samplers; LINEAR samplers for translation, rotation (unit quaternions, [x, y, z, w]) and
+// scale; no byteStride on animation buffer views. A track equal to its node's own transform
+// within 1e-6 at every frame is left out (a clip where every track is constant keeps its first
+// joint's rotation track, since an animation needs a channel). A node that gets animated and
+// had a `matrix` is rewritten as translation/rotation/scale.
+
+#include <filesystem>
+#include <vector>
+
+#include "core/clip.hpp"
+#include "core/result.hpp"
+
+namespace emotionize {
+
+struct GltfSource; // io/gltf_source.hpp
+
+enum class GltfContainer { gltf, glb };
+
+struct GltfWriteOptions {
+  GltfContainer container = GltfContainer::glb;
+  bool body_mesh = true; // BVH input only: write the procedural body
+};
+
+// The encoded file. Errors name the clip (and joint) or the source document's JSON path.
+Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
+                                              const GltfSource* source,
+                                              const GltfWriteOptions& options);
+
+// Encodes and writes `out` atomically (io/atomic_file.hpp). When `protectedInput` is given and
+// names the same file as `out` (std::filesystem::equivalent when both exist, else equal
+// normalized absolute paths), nothing is written and the error says so: an input is never
+// overwritten.
+Status writeGltf(const std::filesystem::path& out, const std::vector<Clip>& clips,
+                 const GltfSource* source, const GltfWriteOptions& options,
+                 const std::filesystem::path* protectedInput = nullptr);
+
+} // namespace emotionize
