@@ -33,7 +33,7 @@ BatchResult runBatch(const std::vector<std::filesystem::path>& inputs, int jobs,
       // A thread must not let an exception escape (that would end the whole process);
       // our modules return errors as values, so this only catches allocation failures.
       try {
-        outcome = job(inputs[i]);
+        outcome = job(i, inputs[i]);
       } catch (const std::exception& e) {
         outcome = {FileOutcome::Kind::input_failed, std::string("internal error: ") + e.what(), {}};
       }

@@ -19,7 +19,8 @@ struct FileOutcome {
   std::vector<std::filesystem::path> written; // outputs written (or, in a dry run, planned)
 };
 
-using FileJob = std::function<FileOutcome(const std::filesystem::path& input)>;
+// Called with the input's index in the batch and its path.
+using FileJob = std::function<FileOutcome(std::size_t index, const std::filesystem::path& input)>;
 
 // Told about progress; calls are serialized (never two at once), from worker threads.
 class BatchObserver {

@@ -41,7 +41,7 @@ std::vector<fs::path> manyInputs(int count) {
 }
 
 // Fails every third file, throws on the fifth.
-FileOutcome fakeJob(const fs::path& input) {
+FileOutcome fakeJob(std::size_t /*index*/, const fs::path& input) {
   const int n = std::stoi(input.stem().string().substr(4));
   if (n == 5) {
     throw std::runtime_error("boom");
@@ -82,7 +82,7 @@ TEST(BatchTest, EachFileRunsExactlyOnce) {
   RecordingObserver observer;
   (void)runBatch(
       inputs, 3,
-      [&](const fs::path& input) {
+      [&](std::size_t /*index*/, const fs::path& input) {
         std::lock_guard lock(mutex);
         ++calls[input];
         return FileOutcome{};
