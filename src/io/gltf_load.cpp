@@ -1,0 +1,248 @@
+#include "io/gltf_load.hpp"
+
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "io/gltf_validate.hpp"
+
+namespace emotionize {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder tinygltf may read from (canonical).
+struct Fence {
+  fs::path folder;
+};
+
+bool inside(const Fence& fence, const std::string& file) {
+  std::error_code error;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(file, error), error);
+  if (error) {
+    return false;
+  }
+  const fs::path relative = resolved.lexically_relative(fence.folder);
+  return !relative.empty() && *relative.begin() != "..";
+}
+
+bool fencedFileExists(const std::string& file, void* user) {
+  return inside(*static_cast<const Fence*>(user), file) && tinygltf::FileExists(file, nullptr);
+}
+
+// No `~` or `$VAR` expansion: a URI names a file relative to the input.
+std::string keepFilePath(const std::string& file, void* /*user*/) {
+  return file;
+}
+
+bool fencedReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file,
+                         void* user) {
+  if (!inside(*static_cast<const Fence*>(user), file)) {
+    *err = "outside the input's folder";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, file, nullptr);
+}
+
+// Keeps the encoded image bytes for the writer instead of decoding them.
+bool keepImageEncoded(tinygltf::Image* image, const int /*index*/, std::string* /*err*/,
+                      std::string* /*warn*/, int /*width*/, int /*height*/,
+                      const unsigned char* bytes, int size, void* /*user*/) {
+  if (size > 0) {
+    image->image.assign(bytes, bytes + size);
+  }
+  image->as_is = true;
+  return true;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9')
+    return c - '0';
+  if (c >= 'a' && c <= 'f')
+    return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F')
+    return c - 'A' + 10;
+  return -1;
+}
+
+// URIs are percent-encoded; tinygltf decodes them before opening the file.
+std::string percentDecode(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size()) {
+      const int high = hexDigit(uri[i + 1]);
+      const int low = hexDigit(uri[i + 2]);
+      if (high >= 0 && low >= 0) {
+        out += static_cast<char>(high * 16 + low);
+        i += 2;
+        continue;
+      }
+    }
+    out += uri[i];
+  }
+  return out;
+}
+
+bool hasScheme(const std::string& uri) {
+  const std::size_t colon = uri.find(':');
+  if (colon == std::string::npos || colon == 0) {
+    return false;
+  }
+  for (std::size_t i = 0; i < colon; ++i) {
+    const auto c = static_cast<unsigned char>(uri[i]);
+    if (!std::isalnum(c) && c != '+' && c != '-' && c != '.') {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool leavesFolder(const std::string& uri) {
+  const std::string decoded = percentDecode(uri);
+  if (decoded.empty() || decoded.front() == '/' || decoded.front() == '\\' || hasScheme(decoded)) {
+    return true;
+  }
+  const fs::path normal = fs::path(decoded).lexically_normal();
+  return !normal.empty() && *normal.begin() == "..";
+}
+
+// The first buffers[i].uri / images[i].uri that leaves the input's folder.
+std::optional<Error> checkUris(const nlohmann::json& document, const std::string& file) {
+  for (const char* array : {"buffers", "images"}) {
+    const auto it = document.find(array);
+    if (it == document.end() || !it->is_array()) {
+      continue;
+    }
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const nlohmann::json& item = (*it)[i];
+      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) {
+        continue;
+      }
+      const std::string uri = item["uri"].get<std::string>();
+      if (uri.rfind("data:", 0) != 0 && leavesFolder(uri)) {
+        return gltfError(file, std::string(array) + "[" + std::to_string(i) + "].uri",
+                         "'" + uri + "' points outside the input's folder");
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// The JSON text of a file: all of a .gltf, the first chunk of a well-formed .glb (a broken
+// container is left for tinygltf to describe).
+std::optional<std::string> jsonText(const std::vector<unsigned char>& bytes, bool binary) {
+  if (!binary) {
+    return std::string(bytes.begin(), bytes.end());
+  }
+  constexpr std::size_t kHeader = 12;
+  constexpr std::size_t kChunkHeader = 8;
+  constexpr std::uint32_t kJsonChunk = 0x4E4F534A;
+  if (bytes.size() < kHeader + kChunkHeader || std::memcmp(bytes.data(), "glTF", 4) != 0) {
+    return std::nullopt;
+  }
+  std::uint32_t length = 0;
+  std::uint32_t type = 0;
+  std::memcpy(&length, bytes.data() + kHeader, 4);
+  std::memcpy(&type, bytes.data() + kHeader + 4, 4);
+  if (type != kJsonChunk || length > bytes.size() - kHeader - kChunkHeader) {
+    return std::nullopt;
+  }
+  const auto begin = bytes.begin() + static_cast<std::ptrdiff_t>(kHeader + kChunkHeader);
+  return std::string(begin, begin + static_cast<std::ptrdiff_t>(length));
+}
+
+// tinygltf's multi-line message as one line.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "; ";
+    } else {
+      out += c;
+    }
+  }
+  while (out.size() >= 2 && out.compare(out.size() - 2, 2, "; ") == 0) {
+    out.resize(out.size() - 2);
+  }
+  return out;
+}
+
+std::optional<Error> precheck(const std::vector<unsigned char>& bytes, bool binary,
+                              const std::string& file) {
+  const std::optional<std::string> text = jsonText(bytes, binary);
+  if (!text) {
+    return std::nullopt;
+  }
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // what() starts with "[json.exception.parse_error.101] "; keep the readable part.
+    std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    return Error{file, "invalid JSON: " +
+                           (bracket == std::string::npos ? what : what.substr(bracket + 2))};
+  }
+  if (!document.is_object()) {
+    return Error{file, "invalid glTF: the top level is not a JSON object"};
+  }
+  return checkUris(document, file);
+}
+
+} // namespace
+
+Result<GltfDocument> loadGltfDocument(const fs::path& path, bool binary) {
+  const std::string file = path.filename().string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Error{path.string(), "cannot open the file"};
+  }
+  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in),
+                                         std::istreambuf_iterator<char>()};
+  if (in.bad()) {
+    return Error{path.string(), "cannot read the file"};
+  }
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
+    return Error{file, "the file is larger than 4 GiB, which tinygltf cannot read"};
+  }
+  if (std::optional<Error> problem = precheck(bytes, binary, file)) {
+    return *problem;
+  }
+
+  std::error_code error;
+  Fence fence{fs::weakly_canonical(fs::absolute(path, error).parent_path(), error)};
+  if (error) {
+    return Error{path.string(), "cannot resolve the file's folder: " + error.message()};
+  }
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(keepImageEncoded, nullptr);
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{fencedFileExists, keepFilePath, fencedReadWholeFile,
+                                              tinygltf::WriteWholeFile, &fence});
+  GltfDocument document;
+  std::string err;
+  std::string warn;
+  const auto length = static_cast<unsigned int>(bytes.size());
+  const std::string baseDir = fence.folder.string();
+  const bool loaded =
+      binary
+          ? loader.LoadBinaryFromMemory(&document.model, &err, &warn, bytes.data(), length, baseDir)
+          : loader.LoadASCIIFromString(&document.model, &err, &warn,
+                                       reinterpret_cast<const char*>(bytes.data()), length,
+                                       baseDir);
+  if (!loaded || !err.empty()) {
+    std::string what = oneLine(err.empty() ? warn : err);
+    return Error{file, what.empty() ? "tinygltf could not parse the file" : "tinygltf: " + what};
+  }
+  if (!warn.empty()) {
+    document.warnings.push_back("tinygltf: " + oneLine(warn));
+  }
+  return document;
+}
+
+} // namespace emotionize

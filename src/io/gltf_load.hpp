@@ -1,0 +1,30 @@
+#pragma once
+// Parsing a .gltf / .glb file into a tinygltf::Model, safely: the step before validation.
+//
+// - Every external URI (buffers, images) must stay inside the input's folder: a URI that is
+//   absolute, has a scheme, or climbs out with `..` is refused with its JSON path before
+//   tinygltf runs; tinygltf's file access is also fenced to that folder (it would otherwise try
+//   the working directory, expand `~`, and follow symlinks out).
+// - Images are never decoded: their encoded bytes are kept in Image::image with as_is = true.
+// - Invalid JSON is reported with its line and column; tinygltf's errors become one Error
+//   naming the file; its warnings are returned for the caller's notes.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "core/result.hpp"
+
+namespace emotionize {
+
+struct GltfDocument {
+  tinygltf::Model model;
+  std::vector<std::string> warnings;
+};
+
+// `binary` selects the .glb container. Errors use the file's name as their location.
+[[nodiscard]] Result<GltfDocument> loadGltfDocument(const std::filesystem::path& path, bool binary);
+
+} // namespace emotionize

@@ -1,0 +1,302 @@
+#include "io/gltf_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "io/gltf_load.hpp"
+#include "io/gltf_sampler.hpp"
+#include "io/gltf_source.hpp"
+#include "io/gltf_validate.hpp"
+
+namespace emotionize {
+namespace {
+
+constexpr double kMaxFps = 120.0;
+constexpr double kSnapRelative = 1e-3;  // 1/interval this close to an integer is that integer
+constexpr double kOnGridSeconds = 1e-4; // a key this close to a sample time is kept exactly
+constexpr double kSingleKeyFps = 30.0;  // nothing to learn a rate from
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+std::vector<int> nodeParents(const tinygltf::Model& model) {
+  std::vector<int> parent(model.nodes.size(), -1);
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    for (const int child : model.nodes[i].children) {
+      parent[child] = static_cast<int>(i);
+    }
+  }
+  return parent;
+}
+
+// Depth-first from each root in document order, children in their listed order.
+std::vector<int> depthFirstOrder(const tinygltf::Model& model, const std::vector<int>& parent) {
+  std::vector<int> order;
+  order.reserve(model.nodes.size());
+  std::vector<int> stack;
+  for (std::size_t root = 0; root < model.nodes.size(); ++root) {
+    if (parent[root] != -1) {
+      continue;
+    }
+    stack.push_back(static_cast<int>(root));
+    while (!stack.empty()) {
+      const int node = stack.back();
+      stack.pop_back();
+      order.push_back(node);
+      const std::vector<int>& children = model.nodes[node].children;
+      stack.insert(stack.end(), children.rbegin(), children.rend());
+    }
+  }
+  return order;
+}
+
+// Node names made unique: "node<index>" for unnamed nodes, "#<index>" appended to a name that a
+// lower-indexed node already has.
+std::vector<std::string> uniqueNodeNames(const tinygltf::Model& model) {
+  std::vector<std::string> names;
+  std::set<std::string> taken;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    std::string name =
+        model.nodes[i].name.empty() ? "node" + std::to_string(i) : model.nodes[i].name;
+    while (taken.count(name) != 0) {
+      name += "#" + std::to_string(i);
+    }
+    taken.insert(name);
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
+Transform nodeRest(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) {
+    glm::mat4 m;
+    for (int column = 0; column < 4; ++column) {
+      for (int row = 0; row < 4; ++row) {
+        m[column][row] =
+            static_cast<float>(node.matrix[static_cast<std::size_t>(column * 4 + row)]);
+      }
+    }
+    return transformFromMatrix(m);
+  }
+  Transform rest;
+  const auto f = [](double v) { return static_cast<float>(v); };
+  if (node.translation.size() == 3) {
+    rest.translation = {f(node.translation[0]), f(node.translation[1]), f(node.translation[2])};
+  }
+  if (node.rotation.size() == 4) {
+    rest.rotation = glm::normalize(quatFromXyzw(
+        {f(node.rotation[0]), f(node.rotation[1]), f(node.rotation[2]), f(node.rotation[3])}));
+  }
+  if (node.scale.size() == 3) {
+    rest.scale = {f(node.scale[0]), f(node.scale[1]), f(node.scale[2])};
+  }
+  return rest;
+}
+
+struct Rate {
+  double fps = kSingleKeyFps;
+  std::string note;
+};
+
+bool keysOnGrid(const std::vector<SamplerTrack>& tracks, double start, double fps) {
+  for (const SamplerTrack& track : tracks) {
+    for (const float key : track.times) {
+      const double frames = (key - start) * fps;
+      if (std::abs(frames - std::round(frames)) / fps > kOnGridSeconds) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+Rate chooseRate(const std::vector<SamplerTrack>& tracks, double start, const std::string& label) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const SamplerTrack& track : tracks) {
+    for (std::size_t k = 1; k < track.times.size(); ++k) {
+      smallest = std::min(smallest, static_cast<double>(track.times[k]) - track.times[k - 1]);
+    }
+  }
+  if (!std::isfinite(smallest)) {
+    return {kSingleKeyFps, label + ": no two keys to learn a rate from; sampled at " +
+                               number(kSingleKeyFps) + " fps"};
+  }
+  double fps = 1.0 / smallest;
+  const double snapped = std::round(fps);
+  if (std::abs(fps - snapped) <= kSnapRelative * fps) {
+    fps = snapped;
+  }
+  if (fps > kMaxFps) {
+    fps = kMaxFps;
+  } else if (fps < 1.0) {
+    fps *= std::ceil(1.0 / fps); // an integer multiple keeps every key on the grid
+  }
+  // Keys off the grid (Fox's Run has a 1/120 s shift half-way) may sit on a finer one.
+  bool onGrid = keysOnGrid(tracks, start, fps);
+  for (double multiple = 2.0; !onGrid && fps * multiple <= kMaxFps; ++multiple) {
+    if (keysOnGrid(tracks, start, fps * multiple)) {
+      fps *= multiple;
+      onGrid = true;
+    }
+  }
+  const std::string spacing = "smallest key interval " + number(smallest) + " s";
+  return {fps, onGrid ? label + ": " + spacing + "; sampled at " + number(fps) +
+                            " fps, every key kept exactly"
+                      : label + ": " + spacing + ", keys not on a uniform grid; resampled at " +
+                            number(fps) + " fps"};
+}
+
+struct AnimationClip {
+  Clip clip;
+  std::string note;
+};
+
+Status checkRotationKeys(const SamplerTrack& track, const std::string& file,
+                         const std::string& outputPath) {
+  const bool cubic = track.interpolation == Interpolation::cubicSpline;
+  for (std::size_t k = 0; k < track.times.size(); ++k) {
+    const float* q = track.output.element(cubic ? 3 * k + 1 : k);
+    if (q[0] == 0.0F && q[1] == 0.0F && q[2] == 0.0F && q[3] == 0.0F) {
+      return gltfError(file, outputPath,
+                       "key " + std::to_string(k) + " is a zero quaternion, not a rotation");
+    }
+  }
+  return {};
+}
+
+Result<AnimationClip> readAnimation(const GltfSource& source, const Skeleton& skeleton, int a,
+                                    const std::string& file) {
+  const tinygltf::Animation& animation = source.model.animations[a];
+  const std::string path = "animations[" + std::to_string(a) + "]";
+  std::vector<SamplerTrack> tracks;
+  for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
+    Result<SamplerTrack> track = loadSamplerTrack(source.model, a, static_cast<int>(s), file);
+    if (!track) {
+      return track.error();
+    }
+    tracks.push_back(std::move(*track));
+  }
+  for (const tinygltf::AnimationChannel& channel : animation.channels) {
+    if (channel.target_node >= 0 && channel.target_path == "rotation") {
+      const std::string output = path + ".samplers[" + std::to_string(channel.sampler) + "].output";
+      if (Status s = checkRotationKeys(tracks[channel.sampler], file, output); !s) {
+        return s.error();
+      }
+    }
+  }
+  double start = std::numeric_limits<double>::infinity();
+  double end = -start;
+  for (const SamplerTrack& track : tracks) {
+    start = std::min(start, static_cast<double>(track.times.front()));
+    end = std::max(end, static_cast<double>(track.times.back()));
+  }
+  if (tracks.empty()) {
+    start = end = 0.0;
+  }
+
+  AnimationClip out;
+  Clip& clip = out.clip;
+  clip.name = animation.name.empty() ? "animation" + std::to_string(a) : animation.name;
+  clip.skeleton = skeleton;
+  const Rate rate = chooseRate(tracks, start, path + " '" + clip.name + "'");
+  out.note = rate.note;
+  // Enough frames to reach the last key (a key within kOnGridSeconds of a sample counts).
+  const double span = std::max(0.0, (end - start) * rate.fps - kOnGridSeconds * rate.fps);
+  const double frames = std::ceil(span) + 1.0;
+  const double transforms = frames * std::max(1, skeleton.size());
+  if (transforms > static_cast<double>(kMaxGltfTransforms)) {
+    return gltfError(file, path,
+                     number(end - start) + " s at " + number(rate.fps) + " fps with " +
+                         std::to_string(skeleton.size()) + " joints needs " + number(transforms) +
+                         " joint-frames, more than the limit of " +
+                         std::to_string(kMaxGltfTransforms));
+  }
+  clip.fps = rate.fps;
+  clip.start_time_s = start;
+  clip.resizeFrames(static_cast<int>(frames));
+  for (const tinygltf::AnimationChannel& channel : animation.channels) {
+    if (channel.target_node < 0 || channel.target_path == "weights") {
+      continue; // morph weights stay in the document for the writer
+    }
+    const int joint = source.node_joint[channel.target_node];
+    const SamplerTrack& track = tracks[channel.sampler];
+    for (int k = 0; k < clip.frameCount(); ++k) {
+      Transform& local = clip.local(k, joint);
+      const double t = clip.timeOf(k);
+      if (channel.target_path == "translation") {
+        local.translation = sampleVec3(track, t);
+      } else if (channel.target_path == "scale") {
+        local.scale = sampleVec3(track, t);
+      } else {
+        local.rotation = sampleRotation(track, t);
+      }
+    }
+  }
+  clip.makeHemisphereContinuous();
+  if (const std::optional<std::string> problem = clip.validate()) {
+    return gltfError(file, path, *problem);
+  }
+  return out;
+}
+
+bool isGlb(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".glb";
+}
+
+} // namespace
+
+Result<MotionFile> readGltf(const std::filesystem::path& path) {
+  const std::string file = path.filename().string();
+  const bool binary = isGlb(path);
+  Result<GltfDocument> document = loadGltfDocument(path, binary);
+  if (!document) {
+    return document.error();
+  }
+  if (Status valid = validateGltf(document->model, file); !valid) {
+    return valid.error();
+  }
+  auto source = std::make_shared<GltfSource>();
+  source->model = std::move(document->model);
+  source->binary = binary;
+  const tinygltf::Model& model = source->model;
+
+  const std::vector<int> parent = nodeParents(model);
+  const std::vector<std::string> names = uniqueNodeNames(model);
+  source->joint_node = depthFirstOrder(model, parent);
+  source->node_joint.assign(model.nodes.size(), -1);
+  Skeleton skeleton;
+  for (const int node : source->joint_node) {
+    const int parentJoint = parent[node] == -1 ? -1 : source->node_joint[parent[node]];
+    source->node_joint[node] = skeleton.add(names[node], parentJoint, nodeRest(model.nodes[node]));
+  }
+
+  MotionFile out;
+  out.path = path;
+  out.format = binary ? MotionFormat::glb : MotionFormat::gltf;
+  out.notes = std::move(document->warnings);
+  for (std::size_t a = 0; a < model.animations.size(); ++a) {
+    Result<AnimationClip> clip = readAnimation(*source, skeleton, static_cast<int>(a), file);
+    if (!clip) {
+      return clip.error();
+    }
+    out.clips.push_back(std::move(clip->clip));
+    out.notes.push_back(std::move(clip->note));
+  }
+  out.gltf = std::move(source);
+  return out;
+}
+
+} // namespace emotionize

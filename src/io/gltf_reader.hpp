@@ -1,0 +1,40 @@
+#pragma once
+// Reads a .gltf (data URIs or files next to it) or .glb into clips plus the parsed document.
+//
+// Skeleton: one clip joint per node of the document, depth-first from the roots of the node
+// forest (roots and children in document order), so parents precede children. Joint names are
+// node names; an unnamed node is "node<index>"; a name already taken by a node with a lower
+// index gets "#<index>" appended ("Bone", "Bone#7"). Rest = the node's TRS, or its decomposed
+// `matrix`.
+//
+// Clips: one per animation, in document order, named after the animation or
+// "animation<index>". Joints without a channel hold their rest transform; weights (morph)
+// channels are left to the document (MotionFile::gltf), not the clip. start_time_s is the
+// earliest key of the animation.
+//
+// Sampling rate (glTF has no fps), per animation: 1 / the smallest interval between consecutive
+// keys over all its samplers, snapped to the nearest integer when within 1e-3 relative; capped at
+// 120 fps; below 1 fps multiplied by the smallest integer that reaches 1 fps (so the keys stay
+// on the grid). When some key lies more than 1e-4 s off that grid, the smallest integer multiple
+// of the rate up to 120 fps that puts every key on its grid is used instead, if there is one.
+// Keys on the grid are kept exactly; MotionFile::notes says what was chosen.
+//
+// Safety: the document passes validateGltf() (io/gltf_validate.hpp) before any use. A buffer or
+// image URI that leaves the input's folder (`../x.bin`, `/abs/x.bin`, a symlink out) is refused;
+// images are never decoded (their encoded bytes stay in Image::image with as_is = true). Errors
+// name the file and the JSON path; a clip of more than kMaxGltfTransforms joint-frames is an
+// error, not an allocation.
+
+#include <cstddef>
+#include <filesystem>
+
+#include "core/result.hpp"
+#include "io/motion_file.hpp"
+
+namespace emotionize {
+
+inline constexpr std::size_t kMaxGltfTransforms = std::size_t{1} << 24;
+
+[[nodiscard]] Result<MotionFile> readGltf(const std::filesystem::path& path);
+
+} // namespace emotionize
