@@ -42,50 +42,54 @@ std::vector<Stretch> stillRuns(const std::vector<float>& speed, float limit, int
 }
 
 // The direction of largest variance of positions[first..last] (power iteration on the
-// covariance); zero when the points do not move.
-glm::vec3 principalDirection(const std::vector<glm::vec3>& positions, Stretch stretch) {
+// covariance, started from `guess` so consecutive windows keep a consistent sign); `guess` when
+// the points do not move.
+glm::vec3 principalDirection(const std::vector<glm::vec3>& positions, int first, int last,
+                             const glm::vec3& guess) {
   glm::dvec3 mean{0.0};
-  for (int k = stretch.first; k <= stretch.last; ++k) {
+  for (int k = first; k <= last; ++k) {
     mean += glm::dvec3(positions[k]);
   }
-  mean /= static_cast<double>(stretch.last - stretch.first + 1);
+  mean /= static_cast<double>(last - first + 1);
   glm::dmat3 covariance{0.0};
-  for (int k = stretch.first; k <= stretch.last; ++k) {
+  for (int k = first; k <= last; ++k) {
     const glm::dvec3 d = glm::dvec3(positions[k]) - mean;
     covariance += glm::outerProduct(d, d);
   }
   if (covariance[0][0] + covariance[1][1] + covariance[2][2] < 1e-12) {
-    return glm::vec3(0.0F);
+    return guess;
   }
-  // Start from the axis of largest variance, so the iteration never starts orthogonal.
-  int axis = 0;
-  for (int i = 1; i < 3; ++i) {
-    if (covariance[i][i] > covariance[axis][axis]) {
-      axis = i;
-    }
-  }
-  glm::dvec3 direction{0.0};
-  direction[axis] = 1.0;
-  for (int iteration = 0; iteration < 64; ++iteration) {
+  // Power iteration converges from any start not orthogonal to the answer; nudging the guess
+  // towards every axis rules that out.
+  glm::dvec3 direction = glm::dvec3(guess) + glm::dvec3(1e-3, 2e-3, 3e-3);
+  for (int iteration = 0; iteration < 32; ++iteration) {
     const glm::dvec3 next = covariance * direction;
     const double length = glm::length(next);
     if (length < 1e-15) {
-      break;
+      return guess;
     }
     direction = next / length;
   }
   return glm::vec3(direction);
 }
 
-// Extremes of the projection on the principal direction, each confirmed once the projection
-// has come back by `amplitude` (a zig-zag with hysteresis).
-void addReversals(const EffectorMotion& motion, Stretch stretch, float amplitude,
+// Extremes of the motion along its local principal direction (over a window of +-`half_window`
+// frames), each confirmed once the motion has come back by `amplitude` (a zig-zag with
+// hysteresis). Following the local direction keeps a side-to-side wave's small up-and-down arcs
+// from counting as reversals, even when the clip also raises and lowers the arm.
+void addReversals(const EffectorMotion& motion, Stretch stretch, int half_window, float amplitude,
                   std::vector<Candidate>& out) {
-  const glm::vec3 direction = principalDirection(motion.position, stretch);
-  if (glm::length(direction) == 0.0F) {
-    return;
+  const int n = static_cast<int>(motion.position.size());
+  std::vector<float> coordinate(static_cast<size_t>(stretch.last - stretch.first + 1), 0.0F);
+  glm::vec3 direction{1.0F, 0.0F, 0.0F};
+  for (int k = stretch.first + 1; k <= stretch.last; ++k) {
+    direction = principalDirection(motion.position, std::max(0, k - half_window),
+                                   std::min(n - 1, k + half_window), direction);
+    const size_t i = static_cast<size_t>(k - stretch.first);
+    coordinate[i] =
+        coordinate[i - 1] + glm::dot(motion.position[k] - motion.position[k - 1], direction);
   }
-  auto projection = [&](int k) { return glm::dot(motion.position[k], direction); };
+  auto projection = [&](int k) { return coordinate[static_cast<size_t>(k - stretch.first)]; };
   int high = stretch.first;
   int low = stretch.first;
   int trend = 0; // +1 while tracking a maximum, -1 while tracking a minimum
@@ -146,6 +150,7 @@ PeriodThresholds periodThresholds(float height_m, double fps) {
   t.reversal_amplitude_m = 0.03F * height_m;
   t.min_period_frames = std::max(2, static_cast<int>(std::lround(0.15 * fps)));
   t.min_hold_frames = std::max(3, static_cast<int>(std::lround(0.3 * fps)));
+  t.direction_window_frames = std::max(3, static_cast<int>(std::lround(0.5 * fps)));
   return t;
 }
 
@@ -179,9 +184,9 @@ std::vector<int> findBoundaries(const EffectorMotion& motion, const PeriodThresh
   if (next_moving < last) {
     moving.push_back({next_moving, last});
   }
-  const int window = thresholds.min_period_frames * 3;
+  const int window = thresholds.direction_window_frames;
   for (const Stretch& stretch : moving) {
-    addReversals(motion, stretch, thresholds.reversal_amplitude_m, candidates);
+    addReversals(motion, stretch, window, thresholds.reversal_amplitude_m, candidates);
     addSpeedMinima(motion, stretch, window, thresholds.hold_speed_mps, candidates);
   }
 

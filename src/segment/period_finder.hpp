@@ -4,11 +4,11 @@
 // A boundary is where the effector changes direction:
 // - the ends of a hold (a stretch of at least `min_hold_frames` where the smoothed speed stays
 //   below `hold_speed_mps`);
-// - reversals along the principal motion direction of each moving stretch, with hysteresis:
-//   the projected position must move back by `reversal_amplitude_m` from an extreme before the
-//   extreme counts (mocap jitter never does);
-// - pronounced speed minima (below 40% of the speed peaks on both sides), which catch
-//   direction changes off the principal direction.
+// - reversals along the local principal motion direction (of the positions within
+//   +-`direction_window_frames`), with hysteresis: the motion must come back by
+//   `reversal_amplitude_m` from an extreme before the extreme counts (mocap jitter never does);
+// - pronounced speed minima (below 40% of the speed peaks within +-`direction_window_frames`
+//   on both sides), which catch direction changes off the principal direction.
 // No two boundaries (nor a boundary and the clip's ends) are closer than `min_period_frames`.
 // Every threshold is relative to body height and fps (periodThresholds).
 //
@@ -31,6 +31,7 @@ struct PeriodThresholds {
   float reversal_amplitude_m = 0.05F;
   int min_period_frames = 5;
   int min_hold_frames = 9;
+  int direction_window_frames = 15;
 };
 
 // Thresholds for a character `height_m` tall sampled at `fps`.
