@@ -1,0 +1,28 @@
+#include "modify/foot_drift.hpp"
+
+#include <algorithm>
+
+#include "core/pose.hpp"
+
+namespace emotionize {
+
+float horizontalDrift(std::span<const glm::vec3> positions, const glm::vec3& up) {
+  float drift = 0.0F;
+  for (const glm::vec3& p : positions) {
+    const glm::vec3 offset = p - positions.front();
+    drift = std::max(drift, glm::length(offset - glm::dot(offset, up) * up));
+  }
+  return drift;
+}
+
+std::vector<glm::vec3> jointTrack(const Clip& clip, int joint, int first, int last) {
+  std::vector<glm::vec3> track;
+  std::vector<Transform> model;
+  for (int k = std::max(first, 0); k <= std::min(last, clip.frameCount() - 1); ++k) {
+    localToModel(clip.skeleton, framePose(clip, k), model);
+    track.push_back(model[joint].translation);
+  }
+  return track;
+}
+
+} // namespace emotionize

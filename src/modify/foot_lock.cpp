@@ -1,0 +1,197 @@
+#include "modify/foot_lock.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/pose.hpp"
+
+namespace emotionize {
+namespace {
+
+// A planted leg is held to at most this fraction of its length, so the knee never locks
+// perfectly straight (where its bend direction is undefined) and the pelvis takes up the rest.
+constexpr float kReachFraction = 0.999F;
+// The pelvis never drops more than this fraction of the leg length for a contact.
+constexpr float kMaxLoweringFraction = 0.25F;
+// Below this a floor violation is rounding, not a foot through the floor.
+constexpr float kFloorTolerance_m = 1e-4F;
+
+struct LegRoles {
+  Side side;
+  Role upper, lower, foot, toes;
+};
+constexpr LegRoles kLegRoles[] = {
+    {Side::left, Role::leftUpperLeg, Role::leftLowerLeg, Role::leftFoot, Role::leftToes},
+    {Side::right, Role::rightUpperLeg, Role::rightLowerLeg, Role::rightFoot, Role::rightToes},
+};
+
+float heightOf(const glm::vec3& p, const glm::vec3& up) {
+  return glm::dot(p, up);
+}
+
+// How far the hips must drop along `up` so the leg (at kReachFraction of its length) reaches
+// the target; 0 when it already does.
+float loweringNeeded(const std::vector<Transform>& model, const IkChain& chain,
+                     const glm::vec3& target, const glm::vec3& up) {
+  const glm::vec3 hip = model[chain.upper].translation;
+  const glm::vec3 knee = model[chain.lower].translation;
+  const float legLength =
+      glm::length(knee - hip) + glm::length(model[chain.end].translation - knee);
+  const float reach = kReachFraction * legLength;
+  const glm::vec3 offset = hip - target;
+  const float squared = glm::dot(offset, offset);
+  if (squared <= reach * reach) {
+    return 0.0F;
+  }
+  const float height = glm::dot(offset, up);
+  const float horizontalSquared = std::max(0.0F, squared - height * height);
+  const float drop = horizontalSquared >= reach * reach
+                         ? height // as close as dropping can get
+                         : height - std::sqrt(reach * reach - horizontalSquared);
+  return std::clamp(drop, 0.0F, kMaxLoweringFraction * legLength);
+}
+
+// Moves the hips joint by `drop` metres down `up` in model space.
+void lowerHips(const Skeleton& skeleton, std::span<Transform> local, int hips, float drop,
+               const glm::vec3& up) {
+  std::vector<Transform> model;
+  localToModel(skeleton, local, model);
+  const int parent = skeleton.parents[hips];
+  glm::vec3 delta = -drop * up;
+  if (parent >= 0) {
+    delta = (glm::inverse(model[parent].rotation) * delta) / model[parent].scale;
+  }
+  local[hips].translation += delta;
+}
+
+struct Floors {
+  float foot = 0.0F;
+  float toes = 0.0F;
+};
+
+std::vector<Floors> sourceFloors(const Clip& source, const std::vector<LegChain>& legs,
+                                 const glm::vec3& up) {
+  const std::vector<glm::vec3> positions = modelPositions(source);
+  const int joints = source.jointCount();
+  std::vector<Floors> floors(
+      legs.size(), {std::numeric_limits<float>::max(), std::numeric_limits<float>::max()});
+  for (int k = 0; k < source.frameCount(); ++k) {
+    for (size_t i = 0; i < legs.size(); ++i) {
+      const auto at = [&](int joint) { return positions[static_cast<size_t>(k) * joints + joint]; };
+      floors[i].foot = std::min(floors[i].foot, heightOf(at(legs[i].chain.end), up));
+      if (legs[i].toes >= 0) {
+        floors[i].toes = std::min(floors[i].toes, heightOf(at(legs[i].toes), up));
+      }
+    }
+  }
+  return floors;
+}
+
+// Raises the foot (keeping its model orientation) until neither it nor its toes are below the
+// source's floor.
+void keepAboveFloor(const Skeleton& skeleton, std::span<Transform> local, const LegChain& leg,
+                    const Floors& floor, const glm::vec3& up) {
+  std::vector<Transform> model;
+  localToModel(skeleton, local, model);
+  float deficit = floor.foot - heightOf(model[leg.chain.end].translation, up);
+  if (leg.toes >= 0) {
+    deficit = std::max(deficit, floor.toes - heightOf(model[leg.toes].translation, up));
+  }
+  if (deficit > kFloorTolerance_m) {
+    reachWithChain(
+        skeleton, local, leg.chain,
+        {model[leg.chain.end].translation + deficit * up, model[leg.chain.end].rotation, 1.0F});
+  }
+}
+
+} // namespace
+
+std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& skeleton) {
+  std::vector<LegChain> legs;
+  for (const LegRoles& roles : kLegRoles) {
+    LegChain leg{
+        roles.side,
+        {mapping.joint(roles.upper), mapping.joint(roles.lower), mapping.joint(roles.foot)},
+        mapping.joint(roles.toes)};
+    if (!isChain(skeleton, leg.chain)) {
+      continue;
+    }
+    if (leg.toes >= skeleton.size()) {
+      leg.toes = -1;
+    }
+    legs.push_back(leg);
+  }
+  return legs;
+}
+
+std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const TimeWarp& warp,
+                                    const WarpedSource& warped, const HumanoidMapping& mapping,
+                                    const std::vector<LegChain>& legs,
+                                    const Segmentation& segmentation, int blend_frames) {
+  std::vector<LockedContact> locked;
+  for (const FootContact& contact : segmentation.contacts) {
+    const auto leg = std::find_if(legs.begin(), legs.end(),
+                                  [&](const LegChain& l) { return l.side == contact.side; });
+    if (leg == legs.end() || contact.start_frame < 0 || contact.end_frame < contact.start_frame ||
+        contact.end_frame >= source.frameCount()) {
+      continue;
+    }
+    const OutputInterval frames = outputFramesOf(contact.start_frame, contact.end_frame, warp);
+    if (!frames.empty()) {
+      locked.push_back({contact, static_cast<int>(leg - legs.begin()), frames});
+    }
+  }
+
+  const glm::vec3 up = mapping.frame.up;
+  const int hips = mapping.joint(Role::hips);
+  const std::vector<Floors> floors = sourceFloors(source, legs, up);
+  const int joints = output.jointCount();
+  std::vector<Transform> model;
+  for (int k = 0; k < output.frameCount(); ++k) {
+    const std::span<Transform> local(output.frames.data() + static_cast<size_t>(k) * joints,
+                                     static_cast<size_t>(joints));
+    std::vector<float> weight(legs.size(), 0.0F);
+    for (const LockedContact& c : locked) {
+      weight[c.leg] = std::max(weight[c.leg], holdWeight(k, c.output, blend_frames));
+    }
+
+    localToModel(output.skeleton, local, model);
+    float drop = 0.0F;
+    for (size_t i = 0; i < legs.size(); ++i) {
+      if (weight[i] > 0.0F) {
+        const glm::vec3 target = warped.model[k][legs[i].chain.end].translation;
+        drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i].chain, target, up));
+      }
+    }
+    if (drop > 0.0F && hips >= 0 && hips < joints) {
+      lowerHips(output.skeleton, local, hips, drop, up);
+    }
+
+    for (size_t i = 0; i < legs.size(); ++i) {
+      if (weight[i] <= 0.0F) {
+        continue;
+      }
+      const LegChain& leg = legs[i];
+      const Transform& sourceFoot = warped.model[k][leg.chain.end];
+      ChainGoal goal{sourceFoot.translation, std::nullopt, weight[i]};
+      if (leg.toes >= 0) {
+        goal.end_rotation = sourceFoot.rotation;
+      }
+      reachWithChain(output.skeleton, local, leg.chain, goal);
+      if (leg.toes >= 0) {
+        local[leg.toes].rotation = glm::normalize(glm::slerp(
+            local[leg.toes].rotation,
+            alignHemisphere(warped.local[k][leg.toes].rotation, local[leg.toes].rotation),
+            weight[i]));
+      }
+    }
+    for (size_t i = 0; i < legs.size(); ++i) {
+      keepAboveFloor(output.skeleton, local, legs[i], floors[i], up);
+    }
+  }
+  output.makeHemisphereContinuous();
+  return locked;
+}
+
+} // namespace emotionize

@@ -1,0 +1,51 @@
+#pragma once
+// Planted feet after the emotion modifiers: every foot contact of the SOURCE clip (source
+// frames) is mapped into output frames through the time warp, and during it the foot is put
+// back where the time-warped source had it (ankle position; foot orientation and toe rotation
+// too when the rig maps toes) by two-bone IK on thigh, shin and foot, with the knee kept in its
+// current bending plane. The correction fades in and out over `blend_frames` output frames on
+// each side of a contact (smoothstep weights, so there is no pop). When a planted leg cannot
+// reach, the hips joint is lowered along the character's up axis (by at most a quarter of the
+// leg length). Afterwards no foot or toe joint of either leg is below the lowest height it has
+// in the source (the source's floor level).
+//
+// Only thigh, shin, foot and toe local rotations and the hips joint's local translation change;
+// horizontal root motion stays the source's, retimed by the warp, so the planted feet and the
+// pelvis move together as in the source.
+
+#include <vector>
+
+#include "core/clip.hpp"
+#include "mapping/humanoid_mapping.hpp"
+#include "modify/chain_ik.hpp"
+#include "modify/hold_window.hpp"
+#include "modify/time_warp.hpp"
+#include "modify/warped_source.hpp"
+#include "segment/segmentation.hpp"
+
+namespace emotionize {
+
+struct LegChain {
+  Side side = Side::left;
+  IkChain chain; // upperLeg, lowerLeg, foot
+  int toes = -1; // -1 when the rig maps no toes
+};
+
+// The legs whose upperLeg, lowerLeg and foot roles are mapped and form a chain.
+[[nodiscard]] std::vector<LegChain> legChains(const HumanoidMapping& mapping,
+                                              const Skeleton& skeleton);
+
+struct LockedContact {
+  FootContact contact;   // as in the source (source frames)
+  int leg = -1;          // index into the legs passed in
+  OutputInterval output; // output frames
+};
+
+// Runs the pass over `output` in place; returns the contacts it held (contacts of a side
+// without a leg chain, or with frames outside the source, are left out).
+std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const TimeWarp& warp,
+                                    const WarpedSource& warped, const HumanoidMapping& mapping,
+                                    const std::vector<LegChain>& legs,
+                                    const Segmentation& segmentation, int blend_frames);
+
+} // namespace emotionize
