@@ -22,9 +22,9 @@ enum class Channel { xPosition, yPosition, zPosition, xRotation, yRotation, zRot
 constexpr std::array<std::string_view, 6> kChannelNames = {"Xposition", "Yposition", "Zposition",
                                                            "Xrotation", "Yrotation", "Zrotation"};
 constexpr long long kMaxChannelsPerJoint = 6;
-// The most joint transforms one clip may hold (2.7 GB): beyond that a file is refused rather
-// than exhausting memory.
-constexpr unsigned long long kMaxTransforms = 1ULL << 26;
+// The most joint transforms one clip may hold (670 MB, as for glTF): beyond that a file is
+// refused rather than exhausting memory.
+constexpr unsigned long long kMaxTransforms = 1ULL << 24;
 
 struct BvhJoint {
   std::string name; // empty for an End Site until the hierarchy is complete
