@@ -1,0 +1,21 @@
+# libFuzzer targets for the two readers of untrusted files (configure the whole project with
+# clang: CC=clang CXX=clang++ cmake -DEMOTIONIZE_FUZZ=ON ...). The readers' libraries are
+# instrumented for coverage (fuzzer-no-link) and every fuzz target runs under AddressSanitizer
+# and UndefinedBehaviorSanitizer, so a crash, leak or undefined behaviour stops the run with
+# the input that caused it. scripts/fuzz builds and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "EMOTIONIZE_FUZZ needs clang (configure with CXX=clang++), got "
+                      "${CMAKE_CXX_COMPILER_ID}")
+endif()
+
+set(EMOTIONIZE_FUZZ_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -g)
+foreach(library IN ITEMS emotionize_core emotionize_io)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${EMOTIONIZE_FUZZ_FLAGS})
+endforeach()
+
+foreach(target IN ITEMS fuzz_bvh fuzz_gltf)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE emotionize_io)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${EMOTIONIZE_FUZZ_FLAGS})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer ${EMOTIONIZE_FUZZ_FLAGS})
+endforeach()
