@@ -1,0 +1,333 @@
+// The glTF writer on clips built in code: document structure, pruning, the time accessor,
+// quaternions, containers, errors, and never overwriting an input.
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include "io/atomic_file.hpp"
+#include "io/gltf_source.hpp"
+#include "io/gltf_writer.hpp"
+
+namespace emotionize {
+namespace {
+
+namespace fs = std::filesystem;
+
+// root (moves), spine (bends), head (never moves): 5 frames at 10 fps starting at 1.5 s.
+Clip threeJointClip() {
+  Clip clip;
+  clip.name = "nod";
+  clip.fps = 10.0;
+  clip.start_time_s = 1.5;
+  clip.skeleton.add("root", -1, Transform{{0.0F, 1.0F, 0.0F}});
+  clip.skeleton.add("spine", 0, Transform{{0.0F, 0.5F, 0.0F}});
+  clip.skeleton.add("head", 1, Transform{{0.0F, 0.3F, 0.0F}});
+  clip.resizeFrames(5);
+  for (int k = 0; k < 5; ++k) {
+    clip.local(k, 0).translation.z = 0.1F * static_cast<float>(k);
+    clip.local(k, 1).rotation = glm::angleAxis(0.2F * static_cast<float>(k), glm::vec3(1, 0, 0));
+  }
+  return clip;
+}
+
+tinygltf::Model parse(const std::vector<unsigned char>& bytes) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err;
+  std::string warn;
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                       static_cast<unsigned>(bytes.size()))
+                         : loader.LoadASCIIFromString(&model, &err, &warn,
+                                                      reinterpret_cast<const char*>(bytes.data()),
+                                                      static_cast<unsigned>(bytes.size()), "");
+  EXPECT_TRUE(ok) << err;
+  return model;
+}
+
+std::vector<float> floats(const tinygltf::Model& model, int accessorIndex) {
+  const tinygltf::Accessor& accessor = model.accessors[accessorIndex];
+  const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
+  EXPECT_EQ(accessor.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
+  EXPECT_EQ(view.byteStride, 0U) << "animation buffer views carry no byteStride";
+  const size_t n = accessor.count * tinygltf::GetNumComponentsInType(accessor.type);
+  std::vector<float> out(n);
+  std::memcpy(out.data(),
+              model.buffers[view.buffer].data.data() + view.byteOffset + accessor.byteOffset,
+              n * sizeof(float));
+  return out;
+}
+
+Result<tinygltf::Model> encodeAndParse(const std::vector<Clip>& clips,
+                                       const GltfWriteOptions& options = {}) {
+  Result<std::vector<unsigned char>> bytes = encodeGltf(clips, nullptr, options);
+  if (!bytes.ok()) {
+    return bytes.error();
+  }
+  return parse(bytes.value());
+}
+
+TEST(GltfWriter, SkeletonDocumentHasANodePerJointPlusTheBody) {
+  const Result<tinygltf::Model> model = encodeAndParse({threeJointClip()});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  ASSERT_EQ(model->nodes.size(), 4U);
+  EXPECT_EQ(model->nodes[0].name, "root");
+  EXPECT_EQ(model->nodes[2].name, "head");
+  EXPECT_EQ(model->nodes[0].children, std::vector<int>{1});
+  ASSERT_EQ(model->skins.size(), 1U);
+  EXPECT_EQ(model->skins[0].joints, (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(model->meshes.size(), 1U);
+  EXPECT_EQ(model->nodes[3].mesh, 0);
+  EXPECT_EQ(model->nodes[3].skin, 0);
+  EXPECT_TRUE(model->nodes[3].translation.empty() && model->nodes[3].matrix.empty());
+  EXPECT_EQ(model->scenes[0].nodes, (std::vector<int>{0, 3}));
+}
+
+TEST(GltfWriter, InverseBindMatricesUndoTheRestPose) {
+  const Result<tinygltf::Model> model = encodeAndParse({threeJointClip()});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  const std::vector<float> ibm = floats(*model, model->skins[0].inverseBindMatrices);
+  ASSERT_EQ(ibm.size(), 3U * 16U);
+  // head rests at y = 1.0 + 0.5 + 0.3 in model space: its inverse bind moves it back down.
+  EXPECT_NEAR(ibm[2 * 16 + 13], -1.8F, 1e-6F);
+  EXPECT_EQ(ibm[2 * 16 + 15], 1.0F);
+}
+
+TEST(GltfWriter, NoMeshOptionWritesTheSkeletonAlone) {
+  const Result<tinygltf::Model> model =
+      encodeAndParse({threeJointClip()}, {GltfContainer::glb, false});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  EXPECT_EQ(model->nodes.size(), 3U);
+  EXPECT_TRUE(model->meshes.empty());
+}
+
+TEST(GltfWriter, ConstantTracksArePrunedAndMovingOnesKept) {
+  const Result<tinygltf::Model> model = encodeAndParse({threeJointClip()});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  ASSERT_EQ(model->animations.size(), 1U);
+  const tinygltf::Animation& animation = model->animations[0];
+  EXPECT_EQ(animation.name, "nod");
+  ASSERT_EQ(animation.channels.size(), 2U);
+  EXPECT_EQ(animation.channels[0].target_node, 0);
+  EXPECT_EQ(animation.channels[0].target_path, "translation");
+  EXPECT_EQ(animation.channels[1].target_node, 1);
+  EXPECT_EQ(animation.channels[1].target_path, "rotation");
+  for (const tinygltf::AnimationSampler& sampler : animation.samplers) {
+    EXPECT_EQ(sampler.interpolation, "LINEAR");
+  }
+}
+
+TEST(GltfWriter, SamplersShareOneTimeAccessorWithMinMax) {
+  const Result<tinygltf::Model> model = encodeAndParse({threeJointClip()});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  const tinygltf::Animation& animation = model->animations[0];
+  const int input = animation.samplers[0].input;
+  EXPECT_EQ(animation.samplers[1].input, input);
+  const tinygltf::Accessor& times = model->accessors[input];
+  ASSERT_EQ(times.minValues.size(), 1U);
+  EXPECT_FLOAT_EQ(static_cast<float>(times.minValues[0]), 1.5F);
+  EXPECT_FLOAT_EQ(static_cast<float>(times.maxValues[0]), 1.9F);
+  const std::vector<float> values = floats(*model, input);
+  ASSERT_EQ(values.size(), 5U);
+  EXPECT_FLOAT_EQ(values[2], 1.7F);
+}
+
+TEST(GltfWriter, RotationsAreUnitQuaternionsInXyzwOrder) {
+  Clip clip = threeJointClip();
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    clip.local(k, 1).rotation *= 1.0000004F; // a hair off unit, as arithmetic leaves it
+  }
+  const Result<tinygltf::Model> model = encodeAndParse({clip});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  const std::vector<float> q = floats(*model, model->animations[0].samplers[1].output);
+  ASSERT_EQ(q.size(), 5U * 4U);
+  for (size_t k = 0; k < 5; ++k) {
+    const float length = std::sqrt(q[k * 4] * q[k * 4] + q[k * 4 + 1] * q[k * 4 + 1] +
+                                   q[k * 4 + 2] * q[k * 4 + 2] + q[k * 4 + 3] * q[k * 4 + 3]);
+    EXPECT_NEAR(length, 1.0F, 1e-6F) << "key " << k;
+  }
+  EXPECT_NEAR(q[4 * 4 + 0], std::sin(0.4F), 1e-6F); // x of a rotation of 0.8 rad about X
+  EXPECT_NEAR(q[4 * 4 + 3], std::cos(0.4F), 1e-6F); // w last
+}
+
+TEST(GltfWriter, AClipThatNeverMovesKeepsOneChannel) {
+  Clip clip = threeJointClip();
+  clip.resizeFrames(3);
+  const Result<tinygltf::Model> model = encodeAndParse({clip});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  ASSERT_EQ(model->animations[0].channels.size(), 1U);
+  EXPECT_EQ(model->animations[0].channels[0].target_path, "rotation");
+}
+
+TEST(GltfWriter, EveryClipBecomesAnAnimation) {
+  Clip second = threeJointClip();
+  second.name = "again";
+  const Result<tinygltf::Model> model = encodeAndParse({threeJointClip(), second});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  ASSERT_EQ(model->animations.size(), 2U);
+  EXPECT_EQ(model->animations[1].name, "again");
+}
+
+TEST(GltfWriter, GltfContainerEmbedsTheBufferAsDataUri) {
+  Result<std::vector<unsigned char>> bytes =
+      encodeGltf({threeJointClip()}, nullptr, {GltfContainer::gltf, true});
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  const std::string text(bytes->begin(), bytes->end());
+  EXPECT_EQ(text.front(), '{');
+  EXPECT_NE(text.find("\"uri\": \"data:application/octet-stream;base64,"), std::string::npos);
+  const tinygltf::Model model = parse(bytes.value());
+  EXPECT_EQ(model.animations.size(), 1U);
+}
+
+TEST(GltfWriter, GlbContainerHasOneBinaryChunk) {
+  Result<std::vector<unsigned char>> bytes = encodeGltf({threeJointClip()}, nullptr, {});
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  ASSERT_GT(bytes->size(), 20U);
+  EXPECT_EQ(std::memcmp(bytes->data(), "glTF", 4), 0);
+  const tinygltf::Model model = parse(bytes.value());
+  ASSERT_EQ(model.buffers.size(), 1U);
+  EXPECT_TRUE(model.buffers[0].uri.empty());
+}
+
+TEST(GltfWriter, InvalidClipIsAnErrorNamingIt) {
+  Clip clip = threeJointClip();
+  clip.local(2, 1).rotation = glm::quat(2.0F, 0.0F, 0.0F, 0.0F);
+  Result<std::vector<unsigned char>> bytes = encodeGltf({clip}, nullptr, {});
+  ASSERT_FALSE(bytes.ok());
+  EXPECT_EQ(bytes.error().where, "clip 0 'nod'");
+  EXPECT_NE(bytes.error().what.find("frame 2, joint 'spine'"), std::string::npos);
+}
+
+TEST(GltfWriter, ClipsWithDifferentSkeletonsAreRefused) {
+  Clip other = threeJointClip();
+  other.skeleton.names[2] = "neck";
+  Result<std::vector<unsigned char>> bytes = encodeGltf({threeJointClip(), other}, nullptr, {});
+  ASSERT_FALSE(bytes.ok());
+  EXPECT_EQ(bytes.error().where, "clip 1 'nod'");
+}
+
+TEST(GltfWriter, SourceClipWithWrongJointCountIsRefused) {
+  GltfSource source;
+  source.joint_node = {0, 1};
+  source.node_joint = {0, 1};
+  source.model.nodes.resize(2);
+  Result<std::vector<unsigned char>> bytes = encodeGltf({threeJointClip()}, &source, {});
+  ASSERT_FALSE(bytes.ok());
+  EXPECT_NE(
+      bytes.error().what.find("has 3 joints, expected one per node of the source document (2)"),
+      std::string::npos);
+}
+
+// Writing a document back over its own source replaces the animation data instead of piling
+// it up: the second generation has exactly as many accessors and views as the first.
+TEST(GltfWriter, RewritingASourceDropsTheReplacedAnimationData) {
+  Result<std::vector<unsigned char>> first = encodeGltf({threeJointClip()}, nullptr, {});
+  ASSERT_TRUE(first.ok()) << first.error().message();
+  GltfSource source;
+  source.model = parse(first.value());
+  source.joint_node = {0, 1, 2, 3};
+  source.node_joint = {0, 1, 2, 3};
+  Clip clip = threeJointClip();
+  clip.skeleton.add("body", -1, Transform{});
+  clip.resizeFrames(5);
+  const Clip original = threeJointClip();
+  for (int k = 0; k < 5; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      clip.local(k, j) = original.local(k, j);
+    }
+  }
+  Result<std::vector<unsigned char>> second = encodeGltf({clip}, &source, {});
+  ASSERT_TRUE(second.ok()) << second.error().message();
+  const tinygltf::Model model = parse(second.value());
+  EXPECT_EQ(model.accessors.size(), source.model.accessors.size());
+  EXPECT_EQ(model.bufferViews.size(), source.model.bufferViews.size());
+  EXPECT_EQ(model.meshes.size(), 1U);
+  EXPECT_EQ(model.animations[0].channels.size(), 2U);
+  EXPECT_EQ(model.buffers.size(), 1U);
+}
+
+TEST(GltfWriter, NodeWithMatrixThatGetsAnimatedBecomesTrs) {
+  GltfSource source;
+  source.model.nodes.resize(1);
+  source.model.nodes[0].name = "bone";
+  source.model.nodes[0].matrix = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2, 0, 0, 1};
+  source.model.scenes.resize(1);
+  source.model.scenes[0].nodes = {0};
+  source.joint_node = {0};
+  source.node_joint = {0};
+  Clip clip;
+  clip.name = "slide";
+  clip.skeleton.add("bone", -1, Transform{{2.0F, 0.0F, 0.0F}});
+  clip.resizeFrames(2);
+  clip.local(1, 0).translation.x = 3.0F;
+  Result<std::vector<unsigned char>> bytes = encodeGltf({clip}, &source, {});
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  const tinygltf::Model model = parse(bytes.value());
+  EXPECT_TRUE(model.nodes[0].matrix.empty());
+  EXPECT_EQ(model.nodes[0].translation, (std::vector<double>{2.0, 0.0, 0.0}));
+  ASSERT_EQ(model.animations[0].channels.size(), 1U);
+  EXPECT_EQ(model.animations[0].channels[0].target_path, "translation");
+}
+
+class TemporaryFolder : public ::testing::Test {
+protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() /
+              ("emotionize-writer-" + std::to_string(::getpid()) + "-" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  fs::path folder_;
+};
+
+using GltfWriteFile = TemporaryFolder;
+
+std::string contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(GltfWriteFile, RefusesToOverwriteTheInput) {
+  const fs::path input = folder_ / "walk.glb";
+  std::ofstream(input) << "original";
+  const Status status =
+      writeGltf(folder_ / "." / "walk.glb", {threeJointClip()}, nullptr, {}, &input);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().what.find("refusing to write over the input file"), std::string::npos);
+  EXPECT_EQ(contents(input), "original");
+}
+
+TEST_F(GltfWriteFile, WritesAndReplacesAtomicallyLeavingNoTemporaryFile) {
+  const fs::path out = folder_ / "walk.gltf";
+  std::ofstream(out) << "old";
+  const fs::path input = folder_ / "walk.bvh";
+  ASSERT_TRUE(
+      writeGltf(out, {threeJointClip()}, nullptr, {GltfContainer::gltf, true}, &input).ok());
+  EXPECT_EQ(contents(out).front(), '{');
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder_), fs::directory_iterator()), 1);
+}
+
+TEST_F(GltfWriteFile, MissingFolderIsAnErrorNamingIt) {
+  const std::vector<unsigned char> bytes = {1, 2, 3};
+  const Status status = writeFileAtomically(folder_ / "missing" / "x.glb", bytes);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().where, (folder_ / "missing").string());
+  EXPECT_NE(status.error().what.find("No such file or directory"), std::string::npos);
+}
+
+TEST_F(GltfWriteFile, AtomicWriteKeepsTheBytes) {
+  const std::vector<unsigned char> bytes = {'a', 0, 'b'};
+  ASSERT_TRUE(writeFileAtomically(folder_ / "x.bin", bytes).ok());
+  EXPECT_EQ(contents(folder_ / "x.bin"), std::string("a\0b", 3));
+}
+
+} // namespace
+} // namespace emotionize
