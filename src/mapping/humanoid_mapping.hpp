@@ -19,6 +19,9 @@ struct RoleAssignment {
   MatchSource source = MatchSource::none;
 };
 
+// One assignment per role, in Role order.
+using RoleAssignments = std::array<RoleAssignment, kRoleCount>;
+
 // The character's own axes in model space (unit, orthonormal, right-handed:
 // right = cross(forward, up)), from the mapped rest pose or first frame, and its height.
 struct CharacterFrame {
@@ -29,7 +32,7 @@ struct CharacterFrame {
 };
 
 struct HumanoidMapping {
-  std::array<RoleAssignment, kRoleCount> roles{};
+  RoleAssignments roles{};
   CharacterFrame frame;
   std::vector<std::string> warnings; // e.g. a "left" arm found on the right side
 

@@ -1,0 +1,121 @@
+#include "mapping/naming_presets.hpp"
+
+#include <array>
+
+#include "mapping/name_normalizer.hpp"
+
+namespace emotionize {
+namespace {
+
+struct CoreWord {
+  std::string_view core;
+  BodyPart part;
+};
+
+using enum BodyPart;
+
+// Names without a side.
+constexpr std::array<CoreWord, 15> kCenterWords{{
+    {"hips", hips},
+    {"hip", hips},
+    {"pelvis", hips},
+    {"spine", spine},
+    {"abdomen", spine},
+    {"lowerback", spine},
+    {"torso", spine},
+    {"back", spine},
+    {"chest", chest},
+    {"upperchest", upperChest},
+    {"neck", neck},
+    {"lowerneck", neck},
+    {"upperneck", neck},
+    {"head", head},
+    {"waist", spine},
+}};
+
+// Names with a side.
+constexpr std::array<CoreWord, 29> kSideWords{{
+    {"clavicle", shoulder},
+    {"collar", shoulder},
+    {"collarbone", shoulder},
+    {"shoulder", shoulderOrUpperArm},
+    {"upperarm", upperArm},
+    {"uparm", upperArm},
+    {"arm", upperArm},
+    {"shldr", upperArm},
+    {"lowerarm", lowerArm},
+    {"forearm", lowerArm},
+    {"elbow", lowerArm},
+    {"hand", hand},
+    {"wrist", hand},
+    {"palm", palm},
+    {"upperleg", upperLeg},
+    {"upleg", upperLeg},
+    {"thigh", upperLeg},
+    {"hip", upperLeg},
+    {"lowerleg", lowerLeg},
+    {"leg", lowerLeg},
+    {"calf", lowerLeg},
+    {"shin", lowerLeg},
+    {"knee", lowerLeg},
+    {"foot", foot},
+    {"ankle", foot},
+    {"toes", toes},
+    {"toe", toes},
+    {"toebase", toes},
+    {"ball", toes},
+}};
+
+template <size_t N>
+std::optional<BodyPart> lookUp(const std::array<CoreWord, N>& table, std::string_view core) {
+  for (const CoreWord& word : table) {
+    if (word.core == core) {
+      return word.part;
+    }
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
+std::optional<NamedPart> partFromName(std::string_view jointName) {
+  const NormalizedName name = normalizeJointName(jointName);
+  if (name.end_marker || name.side_clash || name.core.empty()) {
+    return std::nullopt;
+  }
+  if (name.side == Side::center) {
+    if (const auto part = lookUp(kCenterWords, name.core)) {
+      return NamedPart{*part, Side::center};
+    }
+    return std::nullopt;
+  }
+  if (const auto part = lookUp(kSideWords, name.core)) {
+    return NamedPart{*part, name.side};
+  }
+  return std::nullopt;
+}
+
+std::optional<Role> roleOfPart(BodyPart part, Side side) {
+  const bool left = side == Side::left;
+  switch (part) {
+  case hips: return Role::hips;
+  case spine: return Role::spine;
+  case chest: return Role::chest;
+  case upperChest: return Role::upperChest;
+  case neck: return Role::neck;
+  case head: return Role::head;
+  case shoulder: return left ? Role::leftShoulder : Role::rightShoulder;
+  case upperArm: return left ? Role::leftUpperArm : Role::rightUpperArm;
+  case lowerArm: return left ? Role::leftLowerArm : Role::rightLowerArm;
+  case hand: return left ? Role::leftHand : Role::rightHand;
+  case upperLeg: return left ? Role::leftUpperLeg : Role::rightUpperLeg;
+  case lowerLeg: return left ? Role::leftLowerLeg : Role::rightLowerLeg;
+  case foot: return left ? Role::leftFoot : Role::rightFoot;
+  case toes: return left ? Role::leftToes : Role::rightToes;
+  case shoulderOrUpperArm:
+  case palm: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+} // namespace emotionize
