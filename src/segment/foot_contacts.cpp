@@ -100,11 +100,11 @@ void appendContacts(Side side, const std::vector<bool>& planted, int min_frames,
 
 ContactThresholds contactThresholds(float height_m, double fps) {
   ContactThresholds t;
-  t.smoothing_sigma_frames = fps / 30.0;
+  t.smoothing_sigma_frames = fps / 60.0;
   t.plant_height_m = 0.03F * height_m;
   t.lift_height_m = 0.05F * height_m;
-  t.plant_speed_mps = 0.15F * height_m;
-  t.lift_speed_mps = 0.25F * height_m;
+  t.plant_speed_mps = 0.3F * height_m;
+  t.lift_speed_mps = 0.5F * height_m;
   t.min_contact_frames = std::max(2, static_cast<int>(std::lround(0.08 * fps)));
   return t;
 }

@@ -160,7 +160,8 @@ EffectorMotion effectorMotion(std::span<const glm::vec3> position,
   EffectorMotion motion;
   motion.position = gaussianSmooth(position, thresholds.smoothing_sigma_frames);
   motion.centre = gaussianSmooth(centre, thresholds.smoothing_sigma_frames);
-  motion.speed = magnitudes(velocities(motion.position, fps));
+  motion.velocity = velocities(motion.position, fps);
+  motion.speed = magnitudes(motion.velocity);
   return motion;
 }
 

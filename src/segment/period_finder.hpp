@@ -42,7 +42,8 @@ struct PeriodThresholds {
 struct EffectorMotion {
   std::vector<glm::vec3> position; // metres, body space, smoothed
   std::vector<glm::vec3> centre;   // metres, body space, smoothed
-  std::vector<float> speed;        // metres per second
+  std::vector<glm::vec3> velocity; // metres per second, body space
+  std::vector<float> speed;        // |velocity|
 };
 
 [[nodiscard]] EffectorMotion effectorMotion(std::span<const glm::vec3> position,
