@@ -134,27 +134,38 @@ std::optional<Error> checkUris(const nlohmann::json& document, const std::string
   return std::nullopt;
 }
 
-// The JSON text of a file: all of a .gltf, the first chunk of a well-formed .glb (a broken
-// container is left for tinygltf to describe).
-std::optional<std::string> jsonText(const std::vector<unsigned char>& bytes, bool binary) {
+// The JSON text of a file: all of a .gltf, the first chunk of a .glb. A .glb whose header does
+// not match its size is an Error; other container defects are left for tinygltf to describe.
+Result<std::optional<std::string>> jsonText(const std::vector<unsigned char>& bytes, bool binary,
+                                            const std::string& file) {
   if (!binary) {
-    return std::string(bytes.begin(), bytes.end());
+    return std::optional<std::string>(std::string(bytes.begin(), bytes.end()));
   }
   constexpr std::size_t kHeader = 12;
   constexpr std::size_t kChunkHeader = 8;
   constexpr std::uint32_t kJsonChunk = 0x4E4F534A;
-  if (bytes.size() < kHeader + kChunkHeader || std::memcmp(bytes.data(), "glTF", 4) != 0) {
-    return std::nullopt;
+  if (bytes.size() < kHeader || std::memcmp(bytes.data(), "glTF", 4) != 0) {
+    return Error{file, "not a binary glTF file: expected 'glTF' in its first 4 bytes"};
+  }
+  std::uint32_t total = 0;
+  std::memcpy(&total, bytes.data() + 8, 4);
+  if (total > bytes.size()) {
+    return Error{file, "truncated: the header says " + std::to_string(total) +
+                           " bytes, the file has " + std::to_string(bytes.size())};
   }
   std::uint32_t length = 0;
   std::uint32_t type = 0;
+  if (bytes.size() < kHeader + kChunkHeader) {
+    return std::optional<std::string>();
+  }
   std::memcpy(&length, bytes.data() + kHeader, 4);
   std::memcpy(&type, bytes.data() + kHeader + 4, 4);
   if (type != kJsonChunk || length > bytes.size() - kHeader - kChunkHeader) {
-    return std::nullopt;
+    return std::optional<std::string>();
   }
   const auto begin = bytes.begin() + static_cast<std::ptrdiff_t>(kHeader + kChunkHeader);
-  return std::string(begin, begin + static_cast<std::ptrdiff_t>(length));
+  return std::optional<std::string>(
+      std::string(begin, begin + static_cast<std::ptrdiff_t>(length)));
 }
 
 // tinygltf's multi-line message as one line.
@@ -175,13 +186,16 @@ std::string oneLine(const std::string& text) {
 
 std::optional<Error> precheck(const std::vector<unsigned char>& bytes, bool binary,
                               const std::string& file) {
-  const std::optional<std::string> text = jsonText(bytes, binary);
+  Result<std::optional<std::string>> text = jsonText(bytes, binary, file);
   if (!text) {
+    return text.error();
+  }
+  if (!text->has_value()) {
     return std::nullopt;
   }
   nlohmann::json document;
   try {
-    document = nlohmann::json::parse(*text);
+    document = nlohmann::json::parse(**text);
   } catch (const nlohmann::json::parse_error& e) {
     // what() starts with "[json.exception.parse_error.101] "; keep the readable part.
     std::string what = e.what();

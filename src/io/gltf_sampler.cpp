@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 
 #include "io/gltf_validate.hpp"
 
@@ -65,6 +66,12 @@ Value hermite(const SamplerTrack& track, const Bracket& b) {
   return p;
 }
 
+std::string seconds(float t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g s", static_cast<double>(t));
+  return text;
+}
+
 } // namespace
 
 Result<SamplerTrack> loadSamplerTrack(const tinygltf::Model& model, int animation, int sampler,
@@ -88,9 +95,9 @@ Result<SamplerTrack> loadSamplerTrack(const tinygltf::Model& model, int animatio
     }
     if (k > 0 && !(t > track.times[k - 1])) {
       return gltfError(file, path + ".input",
-                       "key " + std::to_string(k) + " at " + std::to_string(t) +
-                           " s is not after key " + std::to_string(k - 1) + " at " +
-                           std::to_string(track.times[k - 1]) + " s; times must increase");
+                       "key " + std::to_string(k) + " at " + seconds(t) + " is not after key " +
+                           std::to_string(k - 1) + " at " + seconds(track.times[k - 1]) +
+                           "; times must increase");
     }
   }
   Result<AccessorFloats> output =

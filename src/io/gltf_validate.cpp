@@ -118,12 +118,12 @@ private:
     return gltfError(file_, path, std::move(what));
   }
 
-  // An index into an array of `size` elements named `noun` ("accessor").
+  // An index into an array of `size` elements named `noun` ("accessor") held by `owner`.
   [[nodiscard]] Status index(const std::string& path, int value, std::size_t size,
-                             const std::string& noun) const {
+                             const std::string& noun, const std::string& owner = "the file") const {
     if (value < 0 || static_cast<std::size_t>(value) >= size) {
-      return fail(path, noun + " " + std::to_string(value) + " does not exist (the file has " +
-                            std::to_string(size) + " " + noun + "s)");
+      return fail(path, noun + " " + std::to_string(value) + " does not exist (" + owner + " has " +
+                            std::to_string(size) + ")");
     }
     return {};
   }
@@ -460,7 +460,8 @@ private:
     }
     if (s.interpolation == "CUBICSPLINE") {
       perKey *= 3;
-      perKeyText += ", three each: in-tangent, value, out-tangent";
+      perKeyText = perKey == 3 ? "three per key: in-tangent, value, out-tangent"
+                               : perKeyText + ", times three: in-tangent, value, out-tangent";
     }
     const std::size_t keys = m_.accessors[s.input].count;
     if (perKey == 0 || out.count != keys * perKey) {
@@ -483,7 +484,7 @@ private:
       const tinygltf::AnimationChannel& channel = animation.channels[c];
       const std::string channelPath = at(path + ".channels", c);
       if (Status st = index(channelPath + ".sampler", channel.sampler, animation.samplers.size(),
-                            "sampler");
+                            "sampler", path);
           !st) {
         return st;
       }
