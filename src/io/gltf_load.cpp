@@ -32,15 +32,13 @@ bool inside(const Fence& fence, const std::string& file) {
   return !relative.empty() && *relative.begin() != "..";
 }
 
-bool fencedFileExists(const std::string& file, void* user) {
-  return inside(*static_cast<const Fence*>(user), file) && tinygltf::FileExists(file, nullptr);
-}
-
 // No `~` or `$VAR` expansion: a URI names a file relative to the input.
 std::string keepFilePath(const std::string& file, void* /*user*/) {
   return file;
 }
 
+// Existence is not fenced, reading is: a file found outside the folder (tinygltf also tries the
+// working directory) then fails with a message that says why.
 bool fencedReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file,
                          void* user) {
   if (!inside(*static_cast<const Fence*>(user), file)) {
@@ -236,8 +234,8 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path, bool binary) {
   }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageEncoded, nullptr);
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{fencedFileExists, keepFilePath, fencedReadWholeFile,
-                                              tinygltf::WriteWholeFile, &fence});
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{
+      tinygltf::FileExists, keepFilePath, fencedReadWholeFile, tinygltf::WriteWholeFile, &fence});
   GltfDocument document;
   std::string err;
   std::string warn;

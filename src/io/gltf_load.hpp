@@ -3,8 +3,8 @@
 //
 // - Every external URI (buffers, images) must stay inside the input's folder: a URI that is
 //   absolute, has a scheme, or climbs out with `..` is refused with its JSON path before
-//   tinygltf runs; tinygltf's file access is also fenced to that folder (it would otherwise try
-//   the working directory, expand `~`, and follow symlinks out).
+//   tinygltf runs; tinygltf's file reads are also fenced to that folder (it would otherwise fall
+//   back to the working directory, expand `~`, and follow symlinks out).
 // - Images are never decoded: their encoded bytes are kept in Image::image with as_is = true.
 // - Invalid JSON is reported with its line and column; tinygltf's errors become one Error
 //   naming the file; its warnings are returned for the caller's notes.

@@ -3,10 +3,13 @@
 // the JSON path, and none crashes the reader.
 
 #include <cctype>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "io/gltf_reader.hpp"
 #include "support/test_paths.hpp"
@@ -101,6 +104,64 @@ TEST(GltfBroken, OutsideFileExistsSoOnlyTheFenceRefusesIt) {
   // uri_outside_folder.gltf names a real, valid buffer: reading it would succeed without the
   // check.
   EXPECT_TRUE(std::filesystem::exists(test::testData("gltf/outside.bin")));
+}
+
+// A scratch folder `input/` with a copy of external.gltf whose buffer URI is `uri`, beside a
+// folder `elsewhere/` that holds the buffer; removed at the end of the test.
+class FencedUris : public ::testing::Test {
+protected:
+  void SetUp() override {
+    root_ = std::filesystem::temp_directory_path() /
+            ("emotionize-gltf-fence-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(root_ / "input");
+    std::filesystem::create_directories(root_ / "elsewhere");
+    std::filesystem::copy_file(test::testData("gltf/good/external.bin"),
+                               root_ / "elsewhere" / "external.bin");
+  }
+  void TearDown() override {
+    std::filesystem::current_path(previous_);
+    std::filesystem::remove_all(root_);
+  }
+  std::filesystem::path inputWithUri(const std::string& uri) {
+    std::ifstream in(test::testData("gltf/good/external.gltf"));
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string original = "\"uri\": \"external.bin\"";
+    text.replace(text.find(original), original.size(), "\"uri\": \"" + uri + "\"");
+    const std::filesystem::path path = root_ / "input" / "model.gltf";
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  std::filesystem::path root_;
+  std::filesystem::path previous_ = std::filesystem::current_path();
+};
+
+TEST_F(FencedUris, BufferInTheWorkingDirectoryIsNotRead) {
+  // tinygltf looks in the working directory when the input's folder lacks the file.
+  const std::filesystem::path input = inputWithUri("external.bin");
+  std::filesystem::current_path(root_ / "elsewhere");
+  const Result<MotionFile> file = readGltf(input);
+  ASSERT_FALSE(file.ok());
+  EXPECT_EQ(file.error().message(), "model.gltf: tinygltf: File read error : ./external.bin : "
+                                    "outside the input's folder");
+}
+
+TEST_F(FencedUris, SymlinkOutOfTheFolderIsNotFollowed) {
+  std::filesystem::create_symlink(root_ / "elsewhere" / "external.bin",
+                                  root_ / "input" / "link.bin");
+  const Result<MotionFile> file = readGltf(inputWithUri("link.bin"));
+  ASSERT_FALSE(file.ok());
+  EXPECT_EQ(file.error().message(),
+            "model.gltf: tinygltf: File read error : " + (root_ / "input" / "link.bin").string() +
+                " : outside the input's folder");
+}
+
+TEST_F(FencedUris, BufferInsideTheFolderIsRead) {
+  std::filesystem::copy_file(root_ / "elsewhere" / "external.bin",
+                             root_ / "input" / "external.bin");
+  const Result<MotionFile> file = readGltf(inputWithUri("external.bin"));
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  EXPECT_EQ(file->clips.size(), 1U);
 }
 
 TEST(GltfBroken, MissingFileNamesItsPath) {
