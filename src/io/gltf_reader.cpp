@@ -141,8 +141,23 @@ Rate chooseRate(const std::vector<SamplerTrack>& tracks, double start, const std
   } else if (fps < 1.0) {
     fps *= std::ceil(1.0 / fps); // an integer multiple keeps every key on the grid
   }
-  // Keys off the grid (Fox's Run has a 1/120 s shift half-way) may sit on a finer one.
   bool onGrid = keysOnGrid(tracks, start, fps);
+  // Keys at a rate that is not an integer (a BVH's "Frame Time: 0.03333" is 30.003 fps) are
+  // on their own grid, not the snapped one; the mean interval of the longest track measures
+  // that rate exactly, where one float interval is off by the keys' rounding.
+  if (!onGrid) {
+    const SamplerTrack& longest =
+        *std::max_element(tracks.begin(), tracks.end(), [](const auto& a, const auto& b) {
+          return a.times.size() < b.times.size();
+        });
+    const double mean = (static_cast<double>(longest.times.back()) - longest.times.front()) /
+                        static_cast<double>(longest.times.size() - 1);
+    if (mean > 0.0 && 1.0 / mean <= kMaxFps && keysOnGrid(tracks, start, 1.0 / mean)) {
+      fps = 1.0 / mean;
+      onGrid = true;
+    }
+  }
+  // Keys off the grid (Fox's Run has a 1/120 s shift half-way) may sit on a finer one.
   for (double multiple = 2.0; !onGrid && fps * multiple <= kMaxFps; ++multiple) {
     if (keysOnGrid(tracks, start, fps * multiple)) {
       fps *= multiple;
