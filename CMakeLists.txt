@@ -52,6 +52,10 @@ list(REMOVE_ITEM EMOTIONIZE_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/mai
 target_sources(emotionize PRIVATE ${EMOTIONIZE_CLI_SOURCES})
 target_link_libraries(emotionize PRIVATE emotionize_pipeline CLI11::CLI11 spdlog::spdlog)
 
+# Prints emotions/REFERENCE.md (every emotion profile key) from the profile schema.
+add_executable(emotionize-profile-reference src/emotion/reference_tool/main.cpp)
+target_link_libraries(emotionize-profile-reference PRIVATE emotionize_emotion)
+
 if(EMOTIONIZE_TESTS)
   enable_testing()
   add_subdirectory(tests)

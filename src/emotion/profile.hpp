@@ -44,11 +44,13 @@ struct RangeSettings {
   [[nodiscard]] double scaleFor(Role role) const;
 };
 
-// Posture: offsets in the character frame, degrees. pitch about the right axis (positive bends
-// forward), yaw about up (positive turns to the character's left; on shoulders and upper arms
-// positive moves the limb forward), roll about forward (positive tilts to the character's
-// right; on shoulders and upper arms positive lifts the limb away from the body). Left and
-// right limbs are mirrored so a positive value means the same anatomically on both sides.
+// Posture: offsets in the character frame, degrees, applied at the group's joints (a
+// rotation of the joint and everything below it). Centre joints: pitch about the right axis
+// (positive bends forward), yaw about up (positive turns to the character's left), roll about
+// forward (positive tilts to the character's right). Shoulders and upper arms, mirrored so a
+// value means the same on both sides: pitch positive swings the limb forward, yaw positive
+// moves its outer end forward (protraction), roll positive lifts it away from the body
+// (raised shoulders, spread arms).
 struct PostureOffset {
   double pitch_deg = 0.0;
   double yaw_deg = 0.0;

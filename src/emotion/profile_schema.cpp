@@ -110,7 +110,9 @@ void addPosture(std::vector<ProfileKey>& keys) {
       };
     };
     keys.push_back(number(base + "/pitch_deg", -kMaxOffsetDeg, kMaxOffsetDeg, "degrees",
-                          "about the character's right axis; positive bends forward",
+                          limb ? "about the character's right axis; positive swings the limb "
+                                 "forward"
+                               : "about the character's right axis; positive bends forward",
                           IntensityRule::linear, field(&PostureOffset::pitch_deg)));
     keys.push_back(number(base + "/yaw_deg", -kMaxOffsetDeg, kMaxOffsetDeg, "degrees",
                           limb ? "about the up axis, mirrored per side; positive moves the limb "

@@ -1,0 +1,137 @@
+#include "modify/chain.hpp"
+
+#include <cmath>
+
+#include "emotion/measure.hpp"
+#include "modify/posture.hpp"
+#include "modify/range.hpp"
+#include "modify/speed.hpp"
+
+namespace emotionize {
+namespace {
+
+std::string_view categoryLabel(PeriodCategory category) {
+  switch (category) {
+  case PeriodCategory::outgoing: return "outgoing";
+  case PeriodCategory::incoming: return "incoming";
+  case PeriodCategory::hold: return "hold";
+  }
+  return "hold";
+}
+
+Status checkSegmentation(const Segmentation& segmentation, int frameCount) {
+  const auto& periods = segmentation.periods;
+  if (periods.empty()) {
+    return Error{"segmentation", "no periods; expected periods tiling the clip's " +
+                                     std::to_string(frameCount) + " frames"};
+  }
+  int expectedStart = 0;
+  for (size_t i = 0; i < periods.size(); ++i) {
+    const Period& p = periods[i];
+    if (p.start_frame != expectedStart || p.end_frame < p.start_frame ||
+        (p.end_frame == p.start_frame && frameCount > 1)) {
+      return Error{"segmentation: periods[" + std::to_string(i) + "]",
+                   "frames " + std::to_string(p.start_frame) + ".." + std::to_string(p.end_frame) +
+                       " do not continue the tiling at frame " + std::to_string(expectedStart)};
+    }
+    expectedStart = p.end_frame;
+  }
+  if (expectedStart != frameCount - 1) {
+    return Error{"segmentation", "periods end at frame " + std::to_string(expectedStart) +
+                                     ", expected the clip's last frame " +
+                                     std::to_string(frameCount - 1)};
+  }
+  return {};
+}
+
+double rounded(double value) {
+  return std::round(value * 1e4) / 1e4;
+}
+
+nlohmann::ordered_json periodReport(const Clip& source, const Segmentation& segmentation,
+                                    const TimeWarp& warp, double start_time_s) {
+  nlohmann::ordered_json periods = nlohmann::ordered_json::array();
+  for (const Period& p : segmentation.periods) {
+    const double outStart = start_time_s + outputFrameOf(warp, p.start_frame) / warp.output_fps;
+    const double outEnd = start_time_s + outputFrameOf(warp, p.end_frame) / warp.output_fps;
+    const double sourceLength = (p.end_frame - p.start_frame) / source.fps;
+    const double outputLength = outEnd - outStart;
+    periods.push_back({{"category", categoryLabel(p.category)},
+                       {"source_start_s", rounded(source.timeOf(p.start_frame))},
+                       {"source_end_s", rounded(source.timeOf(p.end_frame))},
+                       {"output_start_s", rounded(outStart)},
+                       {"output_end_s", rounded(outEnd)},
+                       {"time_factor", outputLength > 0.0 ? nlohmann::ordered_json(rounded(
+                                                                sourceLength / outputLength))
+                                                          : nlohmann::ordered_json(nullptr)}});
+  }
+  return periods;
+}
+
+} // namespace
+
+std::string_view domainName(Domain domain) {
+  switch (domain) {
+  case Domain::speed: return "speed";
+  case Domain::range: return "range";
+  case Domain::posture: return "posture";
+  }
+  return "speed";
+}
+
+Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
+                                   const Segmentation& segmentation, const EmotionProfile& profile,
+                                   const ChainOptions& options) {
+  if (!(options.intensity >= 0.0 && options.intensity <= 2.0)) {
+    return Error{"--intensity",
+                 "expected a number in [0, 2], got " + std::to_string(options.intensity)};
+  }
+  if (!(options.output_fps >= 0.0) || !std::isfinite(options.output_fps)) {
+    return Error{"output fps", "expected 0 (the input's) or a positive number, got " +
+                                   std::to_string(options.output_fps)};
+  }
+  if (const auto problem = clip.validate()) {
+    return Error{clip.name, *problem};
+  }
+  if (Status status = checkSegmentation(segmentation, clip.frameCount()); !status) {
+    return status.error();
+  }
+  const EmotionProfile scaled = scaleIntensity(profile, options.intensity);
+  const auto runs = [&](Domain d) { return options.domains.contains(d); };
+
+  Clip work = clip;
+  if (runs(Domain::range)) {
+    applyRange(work, mapping, segmentation, scaled.range);
+  }
+  if (runs(Domain::posture)) {
+    applyPosture(work, mapping, scaled.posture);
+  }
+  const double fps = options.output_fps > 0.0 ? options.output_fps : clip.fps;
+  const SpeedSettings speed = runs(Domain::speed) ? scaled.speed : SpeedSettings{};
+  EmotionResult result;
+  result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);
+  result.clip = resampleClip(work, result.warp);
+
+  const ClipMeasurements before = measureClip(clip, mapping, segmentation);
+  const ClipMeasurements after =
+      measureClip(result.clip, mapping, warpSegmentation(segmentation, result.warp));
+  nlohmann::ordered_json domains = nlohmann::ordered_json::array();
+  for (const Domain d : {Domain::range, Domain::posture, Domain::speed}) {
+    if (runs(d)) {
+      domains.push_back(domainName(d));
+    }
+  }
+  nlohmann::ordered_json& report = result.report;
+  report["profile"] = {
+      {"name", profile.name}, {"file", profile.file.string()}, {"source", profile.source}};
+  report["intensity"] = options.intensity;
+  report["domains"] = domains;
+  report["fps"] = {{"before", clip.fps}, {"after", fps}};
+  report["duration_s"] = {{"before", rounded(clip.duration())},
+                          {"after", rounded(result.clip.duration())}};
+  report["periods"] = periodReport(clip, segmentation, result.warp, clip.start_time_s);
+  report["measured"] = compareMeasurements(before, after);
+  return result;
+}
+
+} // namespace emotionize

@@ -1,0 +1,147 @@
+#include "modify/posture.hpp"
+
+#include <algorithm>
+
+#include "emotion/body_frame.hpp"
+#include "modify/range.hpp"
+
+namespace emotionize {
+namespace {
+
+// One group's share of an offset on one joint.
+struct JointOffset {
+  int group = 0;
+  double share = 1.0; // 1/n for a group spread over n joints
+  Side side = Side::center;
+};
+
+struct JointPlan {
+  std::vector<JointOffset> offsets;
+};
+
+std::vector<JointPlan> planOffsets(const Clip& clip, const HumanoidMapping& mapping,
+                                   const PostureSettings& settings,
+                                   std::vector<std::vector<int>>& groupJoints) {
+  std::vector<JointPlan> plan(static_cast<size_t>(clip.jointCount()));
+  groupJoints.assign(kPostureGroupCount, {});
+  for (int g = 0; g < kPostureGroupCount; ++g) {
+    const auto group = static_cast<PostureGroup>(g);
+    std::vector<Role> mapped;
+    for (const Role role : postureGroupRoles(group)) {
+      const int joint = mapping.joint(role);
+      if (joint >= 0 && joint < clip.jointCount()) {
+        mapped.push_back(role);
+        groupJoints[g].push_back(joint);
+      }
+    }
+    if (settings.groups[g].isIdentity() || mapped.empty()) {
+      continue;
+    }
+    // Side groups (shoulders, upper arms) apply the whole offset to each side; chains spread it.
+    const bool sided = roleInfo(mapped.front()).side != Side::center;
+    const double share = sided ? 1.0 : 1.0 / static_cast<double>(mapped.size());
+    for (const Role role : mapped) {
+      plan[mapping.joint(role)].offsets.push_back({g, share, roleInfo(role).side});
+    }
+  }
+  return plan;
+}
+
+bool inGroup(const std::vector<int>& joints, int joint) {
+  return std::find(joints.begin(), joints.end(), joint) != joints.end();
+}
+
+// For each joint directly below a compensating group: the group's nearest ancestor outside the
+// group, whose change the joint follows instead of the group's; -2 when not compensated (-1
+// is a valid answer: the group starts at a root).
+std::vector<int> compensationAnchors(const Clip& clip, const PostureSettings& settings,
+                                     const std::vector<std::vector<int>>& groupJoints) {
+  std::vector<int> anchor(static_cast<size_t>(clip.jointCount()), -2);
+  for (int g = 0; g < kPostureGroupCount; ++g) {
+    const PostureOffset& offset = settings.groups[g];
+    if (offset.isIdentity() || !offset.compensate_children) {
+      continue;
+    }
+    const std::vector<int>& joints = groupJoints[g];
+    for (int j = 0; j < clip.jointCount(); ++j) {
+      const int parent = clip.skeleton.parents[j];
+      if (parent < 0 || !inGroup(joints, parent) || inGroup(joints, j)) {
+        continue;
+      }
+      int above = parent;
+      while (above >= 0 && inGroup(joints, above)) {
+        above = clip.skeleton.parents[above];
+      }
+      anchor[j] = above;
+    }
+  }
+  return anchor;
+}
+
+} // namespace
+
+glm::quat postureRotation(const PostureOffset& offset, Side side, const glm::vec3& right,
+                          const glm::vec3& up, const glm::vec3& forward) {
+  const auto pitch = static_cast<float>(glm::radians(offset.pitch_deg));
+  const auto yaw = static_cast<float>(glm::radians(offset.yaw_deg));
+  const auto roll = static_cast<float>(glm::radians(offset.roll_deg));
+  // Signs so that the positive directions read as in PostureOffset's comment (see there).
+  float pitchSign = -1.0F;
+  float yawSign = 1.0F;
+  float rollSign = 1.0F;
+  if (side == Side::left) {
+    pitchSign = 1.0F;
+    yawSign = -1.0F;
+  } else if (side == Side::right) {
+    pitchSign = 1.0F;
+    rollSign = -1.0F;
+  }
+  return glm::normalize(glm::angleAxis(pitchSign * pitch, right) *
+                        glm::angleAxis(yawSign * yaw, up) *
+                        glm::angleAxis(rollSign * roll, forward));
+}
+
+void applyPosture(Clip& clip, const HumanoidMapping& mapping, const PostureSettings& settings) {
+  const bool identity = std::all_of(settings.groups.begin(), settings.groups.end(),
+                                    [](const PostureOffset& o) { return o.isIdentity(); });
+  if (identity || clip.frameCount() == 0) {
+    return;
+  }
+  std::vector<std::vector<int>> groupJoints;
+  const std::vector<JointPlan> plan = planOffsets(clip, mapping, settings, groupJoints);
+  const std::vector<int> anchor = compensationAnchors(clip, settings, groupJoints);
+  const std::vector<FrameAxes> axes = characterAxesOverTime(clip, mapping);
+  const int count = clip.jointCount();
+  std::vector<glm::quat> original(static_cast<size_t>(count));
+  std::vector<glm::quat> changed(static_cast<size_t>(count));
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    for (int j = 0; j < count; ++j) {
+      const int parent = clip.skeleton.parents[j];
+      glm::quat& local = clip.local(k, j).rotation;
+      const glm::quat parentOriginal = parent >= 0 ? original[parent] : glm::quat(1, 0, 0, 0);
+      const glm::quat parentChanged = parent >= 0 ? changed[parent] : glm::quat(1, 0, 0, 0);
+      original[j] = parentOriginal * local;
+      glm::quat model = parentChanged * local;
+      if (anchor[j] != -2) {
+        // Follow only what changed above the group: Orientation_child · Mod⁻¹.
+        const int a = anchor[j];
+        const glm::quat above =
+            a >= 0 ? changed[a] * glm::inverse(original[a]) : glm::quat(1, 0, 0, 0);
+        model = above * original[j];
+      }
+      for (const JointOffset& offset : plan[j].offsets) {
+        const glm::quat full = postureRotation(settings.groups[offset.group], offset.side,
+                                               axes[k].right, axes[k].up, axes[k].forward);
+        model = scaleRotationAbout(full, glm::quat(1, 0, 0, 0), offset.share) * model;
+      }
+      changed[j] = glm::normalize(model);
+      if (plan[j].offsets.empty() && anchor[j] == -2) {
+        continue; // below an unchanged parent or inheriting: the local rotation stays
+      }
+      local = glm::normalize(glm::inverse(parentChanged) * changed[j]);
+    }
+  }
+  clip.makeHemisphereContinuous();
+}
+
+} // namespace emotionize

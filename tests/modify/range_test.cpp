@@ -1,0 +1,156 @@
+#include <gtest/gtest.h>
+
+#include "core/pose.hpp"
+#include "modify/period_pivot.hpp"
+#include "modify/range.hpp"
+#include "modify/synthetic_humanoid.hpp"
+
+namespace emotionize {
+namespace {
+
+using test::maxDifference;
+using test::onePeriod;
+using test::syntheticHumanoid;
+
+// Signed angle (degrees) of a rotation about +X.
+float angleAboutX(const glm::quat& q) {
+  return glm::degrees(2.0F * std::atan2(q.x, q.w));
+}
+
+TEST(Range, FactorOneIsTheIdentity) {
+  const auto h = syntheticHumanoid();
+  Clip clip = h.clip;
+  applyRange(clip, h.mapping, h.segmentation, RangeSettings{});
+  EXPECT_EQ(maxDifference(clip, h.clip), 0.0);
+}
+
+TEST(Range, FactorZeroHoldsThePeriodMeanPose) {
+  const auto h = syntheticHumanoid();
+  Clip clip = h.clip;
+  const Segmentation whole = onePeriod(clip);
+  RangeSettings settings;
+  settings.scale_A = settings.scale_B = settings.scale_C = 0.0;
+  applyRange(clip, h.mapping, whole, settings);
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  std::vector<glm::quat> samples;
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    samples.push_back(h.clip.local(k, arm).rotation);
+  }
+  const glm::quat mean = meanRotation(samples);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    EXPECT_LT(angleBetween(clip.local(k, arm).rotation, mean), 1e-4F) << "frame " << k;
+  }
+  // The swing is symmetric, so the mean is the straight arm.
+  EXPECT_NEAR(angleAboutX(mean), 0.0F, 1e-3F);
+}
+
+TEST(Range, FactorTwoDoublesASwingAboutItsMean) {
+  const auto h = syntheticHumanoid(20.0F);
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_B = 2.0;
+  applyRange(clip, h.mapping, onePeriod(clip), settings);
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    EXPECT_NEAR(angleAboutX(clip.local(k, arm).rotation),
+                2.0F * angleAboutX(h.clip.local(k, arm).rotation), 1e-2F)
+        << "frame " << k;
+  }
+  // Category A (the forearm) was not asked to change.
+  const int forearm = h.mapping.joint(Role::rightLowerArm);
+  EXPECT_EQ(clip.local(7, forearm).rotation, h.clip.local(7, forearm).rotation);
+}
+
+TEST(Range, RoleOverrideBeatsTheCategory) {
+  const auto h = syntheticHumanoid(20.0F);
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_B = 2.0;
+  settings.role_scale[static_cast<int>(Role::rightUpperArm)] = 0.5;
+  applyRange(clip, h.mapping, onePeriod(clip), settings);
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  const int leg = h.mapping.joint(Role::leftUpperLeg);
+  EXPECT_NEAR(angleAboutX(clip.local(7, arm).rotation),
+              0.5F * angleAboutX(h.clip.local(7, arm).rotation), 1e-2F);
+  EXPECT_NEAR(angleAboutX(clip.local(7, leg).rotation),
+              2.0F * angleAboutX(h.clip.local(7, leg).rotation), 1e-2F);
+}
+
+TEST(Range, PivotIsThePeriodMeanAwayFromBoundariesAndContinuousAcrossThem) {
+  const auto h = syntheticHumanoid();
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_B = 0.0;
+  applyRange(clip, h.mapping, h.segmentation, settings);
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  // Period 1 is frames 15..30; its middle (18..27) holds its mean.
+  std::vector<glm::quat> samples;
+  for (int k = 15; k <= 30; ++k) {
+    samples.push_back(h.clip.local(k, arm).rotation);
+  }
+  const glm::quat mean = meanRotation(samples);
+  for (int k = 19; k <= 26; ++k) {
+    EXPECT_LT(angleBetween(clip.local(k, arm).rotation, mean), 1e-4F) << "frame " << k;
+  }
+  // Neighbouring quarter-cycle means differ by ~25 degrees; switching pivots at the boundary
+  // would jump by that much. The cross-fade keeps every step within twice the source's
+  // largest (4.2 degrees).
+  for (int k = 1; k < clip.frameCount(); ++k) {
+    EXPECT_LT(angleBetween(clip.local(k, arm).rotation, clip.local(k - 1, arm).rotation),
+              glm::radians(8.4F))
+        << "frame " << k;
+  }
+}
+
+TEST(Range, BounceScalesHipsHeightAboutItsPeriodMean) {
+  const auto h = syntheticHumanoid();
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.bounce_scale = 2.0;
+  const Segmentation whole = onePeriod(clip);
+  applyRange(clip, h.mapping, whole, settings);
+  const int hips = h.mapping.joint(Role::hips);
+  double mean = 0.0;
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    mean += h.clip.local(k, hips).translation.y;
+  }
+  mean /= clip.frameCount();
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const double before = h.clip.local(k, hips).translation.y - mean;
+    EXPECT_NEAR(clip.local(k, hips).translation.y - mean, 2.0 * before, 1e-5) << "frame " << k;
+    EXPECT_EQ(clip.local(k, hips).translation.x, h.clip.local(k, hips).translation.x);
+  }
+}
+
+TEST(Range, LoopStaysALoopAndOutputIsValid) {
+  const auto h = syntheticHumanoid();
+  ASSERT_TRUE(isLoop(h.clip));
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_A = 1.7;
+  settings.scale_B = 0.3;
+  settings.bounce_scale = 0.0;
+  applyRange(clip, h.mapping, h.segmentation, settings);
+  const int last = clip.frameCount() - 1;
+  for (int j = 0; j < clip.jointCount(); ++j) {
+    EXPECT_LT(angleBetween(clip.local(0, j).rotation, clip.local(last, j).rotation), 1e-4F);
+    EXPECT_NEAR(clip.local(0, j).translation.y, clip.local(last, j).translation.y, 1e-5F);
+  }
+  EXPECT_FALSE(clip.validate().has_value()) << *clip.validate();
+  EXPECT_EQ(clip.skeleton.names, h.clip.skeleton.names);
+}
+
+TEST(PeriodPivot, BlendsSymmetricallyAtBoundaries) {
+  const std::vector<Period> periods = {{0, 10}, {10, 20}};
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 21, false);
+  EXPECT_EQ(blend[5].period_a, 0);
+  EXPECT_EQ(blend[5].weight, 0.0F);
+  EXPECT_EQ(blend[10].period_a, 0);
+  EXPECT_EQ(blend[10].period_b, 1);
+  EXPECT_FLOAT_EQ(blend[10].weight, 0.5F);
+  EXPECT_EQ(blend[15].period_a, 1);
+  EXPECT_EQ(blend[15].period_b, 1);
+}
+
+} // namespace
+} // namespace emotionize
