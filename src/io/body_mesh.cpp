@@ -10,6 +10,7 @@ namespace emotionize {
 namespace {
 
 constexpr float kMinBoneLength_m = 0.01F;
+constexpr float kMaxOffsetChange_m = 0.01F;
 constexpr int kSides = 6;
 // Where along the bone the capsule reaches its full radius, from either end.
 constexpr float kShoulder = 0.15F;
@@ -64,9 +65,21 @@ void addCapsule(BodyMesh& mesh, const glm::vec3& head, const glm::vec3& tail, st
   }
 }
 
+bool keepsItsOffset(const Skeleton& skeleton, std::span<const Clip> clips, int joint) {
+  for (const Clip& clip : clips) {
+    for (int k = 0; k < clip.frameCount(); ++k) {
+      const glm::vec3 offset = clip.local(k, joint).translation;
+      if (glm::length(offset - skeleton.rest[joint].translation) > kMaxOffsetChange_m) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 } // namespace
 
-BodyMesh buildBodyMesh(const Skeleton& skeleton) {
+BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips) {
   std::vector<Transform> model;
   localToModel(skeleton, skeleton.rest, model);
   BodyMesh mesh;
@@ -77,7 +90,7 @@ BodyMesh buildBodyMesh(const Skeleton& skeleton) {
     }
     const glm::vec3 head = model[parent].translation;
     const glm::vec3 tail = model[joint].translation;
-    if (glm::length(tail - head) > kMinBoneLength_m) {
+    if (glm::length(tail - head) > kMinBoneLength_m && keepsItsOffset(skeleton, clips, joint)) {
       addCapsule(mesh, head, tail, static_cast<std::uint16_t>(parent));
     }
   }

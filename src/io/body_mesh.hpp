@@ -2,19 +2,22 @@
 // A procedural body for a skeleton that comes without one (BVH input), so any glTF viewer shows
 // a figure: one low-poly capsule (a hexagonal prism with pointed ends) per bone.
 //
-// A bone is a joint with a parent whose rest position lies more than 1 cm from the parent's.
-// Its capsule runs from the parent's position to the joint's, has a radius proportional to its
-// length (clamped to 0.5..5 cm), and is skinned rigidly (weight 1) to the parent joint, which is
-// the joint that carries the bone's rotation.
-// Space: model space of the rest pose (the bind pose), metres, +Y up. Triangles wind
-// counter-clockwise seen from outside; normals are unit length and point outwards.
+// A bone is a joint with a parent whose rest position lies more than 1 cm from the parent's,
+// and whose offset from the parent stays within 1 cm of the rest offset in every frame of every
+// clip (a root-to-hips link whose hips carry the root motion is no rigid bone). Its capsule runs
+// from the parent's position to the joint's, has a radius proportional to its length (clamped to
+// 0.5..5 cm), and is skinned rigidly (weight 1) to the parent joint, which is the joint that
+// carries the bone's rotation. Space: model space of the rest pose (the bind pose), metres, +Y up.
+// Triangles wind counter-clockwise seen from outside; normals are unit length and point outwards.
 
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "core/skeleton.hpp"
+#include <span>
+
+#include "core/clip.hpp"
 
 namespace emotionize {
 
@@ -25,7 +28,8 @@ struct BodyMesh {
   std::vector<std::uint32_t> indices; // three per triangle
 };
 
-// Empty when the skeleton has no bone longer than 1 cm.
-[[nodiscard]] BodyMesh buildBodyMesh(const Skeleton& skeleton);
+// Bones of `skeleton`, whose motion the clips give (every clip has this skeleton). Empty when
+// there is no bone.
+[[nodiscard]] BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips);
 
 } // namespace emotionize

@@ -170,7 +170,9 @@ Status checkClips(const std::vector<Clip>& clips, const GltfSource* source) {
 
 // The skin and body mesh for a skeleton-only document. Needs a single root, since a skin's
 // joints must share one.
-void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const Skeleton& skeleton, bool bodyMesh) {
+void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip>& clips,
+                    bool bodyMesh) {
+  const Skeleton& skeleton = clips[0].skeleton;
   const int roots =
       static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
   if (roots != 1) {
@@ -200,7 +202,7 @@ void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const Skeleton& skelet
   if (!bodyMesh || skeleton.size() > 65536) {
     return;
   }
-  const BodyMesh body = buildBodyMesh(skeleton);
+  const BodyMesh body = buildBodyMesh(skeleton, clips);
   if (body.indices.empty()) {
     return;
   }
@@ -244,7 +246,8 @@ void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const Skeleton& skelet
 }
 
 // A document for clips without a source: a node per joint, a skin, maybe a body.
-void skeletonDocument(const Skeleton& skeleton, GltfBuffer& buffer, bool bodyMesh) {
+void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool bodyMesh) {
+  const Skeleton& skeleton = clips[0].skeleton;
   tg::Model& model = buffer.model();
   model.scenes.emplace_back();
   model.defaultScene = 0;
@@ -260,7 +263,7 @@ void skeletonDocument(const Skeleton& skeleton, GltfBuffer& buffer, bool bodyMes
       model.nodes[parent].children.push_back(joint);
     }
   }
-  addSkinAndBody(model, buffer, skeleton, bodyMesh);
+  addSkinAndBody(model, buffer, clips, bodyMesh);
 }
 
 Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer container) {
@@ -307,7 +310,7 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
     animations = std::move(kept.value());
     jointNode = source->joint_node;
   } else {
-    skeletonDocument(clips[0].skeleton, buffer, options.body_mesh);
+    skeletonDocument(clips, buffer, options.body_mesh);
     animations.resize(clips.size());
     for (int joint = 0; joint < clips[0].jointCount(); ++joint) {
       jointNode.push_back(joint);

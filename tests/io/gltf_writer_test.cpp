@@ -12,6 +12,7 @@
 #include <tiny_gltf.h>
 
 #include "io/atomic_file.hpp"
+#include "io/body_mesh.hpp"
 #include "io/gltf_source.hpp"
 #include "io/gltf_writer.hpp"
 
@@ -274,6 +275,45 @@ TEST(GltfWriter, NodeWithMatrixThatGetsAnimatedBecomesTrs) {
   EXPECT_EQ(model.nodes[0].translation, (std::vector<double>{2.0, 0.0, 0.0}));
   ASSERT_EQ(model.animations[0].channels.size(), 1U);
   EXPECT_EQ(model.animations[0].channels[0].target_path, "translation");
+}
+
+TEST(BodyMesh, OneCapsulePerBoneSkinnedToTheParentAlongTheBone) {
+  const Clip clip = threeJointClip();
+  const BodyMesh body = buildBodyMesh(clip.skeleton, std::span(&clip, 1));
+  ASSERT_EQ(body.positions.size(), 2U * 14U); // root->spine and spine->head
+  ASSERT_EQ(body.indices.size(), 2U * 24U * 3U);
+  float low = 10.0F;
+  float high = -10.0F;
+  for (size_t v = 0; v < 14; ++v) {
+    EXPECT_EQ(body.joints[v], 0) << "the root carries the root->spine bone";
+    EXPECT_EQ(body.joints[14 + v], 1);
+    EXPECT_NEAR(glm::length(body.normals[v]), 1.0F, 1e-6F);
+    low = std::min(low, body.positions[v].y);
+    high = std::max(high, body.positions[v].y);
+  }
+  EXPECT_FLOAT_EQ(low, 1.0F);  // from the root's rest position...
+  EXPECT_FLOAT_EQ(high, 1.5F); // ...to the spine's
+}
+
+TEST(BodyMesh, ALinkWhoseOffsetMovesIsNoBone) {
+  Clip clip = threeJointClip();
+  clip.local(3, 1).translation.y += 0.2F; // spine slides away from the root: not rigid
+  const BodyMesh body = buildBodyMesh(clip.skeleton, std::span(&clip, 1));
+  ASSERT_EQ(body.positions.size(), 14U);
+  EXPECT_EQ(body.joints[0], 1);
+}
+
+TEST(BodyMesh, TrianglesFaceOutwards) {
+  const Clip clip = threeJointClip();
+  const BodyMesh body = buildBodyMesh(clip.skeleton, std::span(&clip, 1));
+  for (size_t t = 0; t < body.indices.size(); t += 3) {
+    const glm::vec3 a = body.positions[body.indices[t]];
+    const glm::vec3 b = body.positions[body.indices[t + 1]];
+    const glm::vec3 c = body.positions[body.indices[t + 2]];
+    const glm::vec3 centre = (a + b + c) / 3.0F;
+    const glm::vec3 radial = centre - glm::vec3(0.0F, centre.y, 0.0F); // bones lie on the y axis
+    EXPECT_GT(glm::dot(glm::cross(b - a, c - a), radial), 0.0F) << "triangle " << t / 3;
+  }
 }
 
 class TemporaryFolder : public ::testing::Test {
