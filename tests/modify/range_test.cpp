@@ -38,7 +38,7 @@ TEST(Range, FactorZeroHoldsThePeriodMeanPose) {
   }
   const glm::quat mean = meanRotation(samples);
   for (int k = 0; k < clip.frameCount(); ++k) {
-    EXPECT_LT(angleBetween(clip.local(k, arm).rotation, mean), 1e-4F) << "frame " << k;
+    EXPECT_LT(test::quatDistance(clip.local(k, arm).rotation, mean), 1e-5F) << "frame " << k;
   }
   // The swing is symmetric, so the mean is the straight arm.
   EXPECT_NEAR(angleAboutX(mean), 0.0F, 1e-3F);
@@ -90,7 +90,7 @@ TEST(Range, PivotIsThePeriodMeanAwayFromBoundariesAndContinuousAcrossThem) {
   }
   const glm::quat mean = meanRotation(samples);
   for (int k = 19; k <= 26; ++k) {
-    EXPECT_LT(angleBetween(clip.local(k, arm).rotation, mean), 1e-4F) << "frame " << k;
+    EXPECT_LT(test::quatDistance(clip.local(k, arm).rotation, mean), 1e-5F) << "frame " << k;
   }
   // Neighbouring quarter-cycle means differ by ~25 degrees; switching pivots at the boundary
   // would jump by that much. The cross-fade keeps every step within twice the source's
@@ -133,7 +133,7 @@ TEST(Range, LoopStaysALoopAndOutputIsValid) {
   applyRange(clip, h.mapping, h.segmentation, settings);
   const int last = clip.frameCount() - 1;
   for (int j = 0; j < clip.jointCount(); ++j) {
-    EXPECT_LT(angleBetween(clip.local(0, j).rotation, clip.local(last, j).rotation), 1e-4F);
+    EXPECT_LT(test::quatDistance(clip.local(0, j).rotation, clip.local(last, j).rotation), 1e-5F);
     EXPECT_NEAR(clip.local(0, j).translation.y, clip.local(last, j).translation.y, 1e-5F);
   }
   EXPECT_FALSE(clip.validate().has_value()) << *clip.validate();

@@ -86,6 +86,12 @@ inline Segmentation onePeriod(const Clip& clip, Role effector = Role::rightHand)
   return s;
 }
 
+// Distance between two unit quaternions as rotations (sign-insensitive, component-wise:
+// precise near zero, unlike an angle from acos in float).
+inline float quatDistance(const glm::quat& a, const glm::quat& b) {
+  return std::min(glm::length(a - b), glm::length(a + b));
+}
+
 // Largest difference between two clips' joint transforms (rotation as quaternion components,
 // sign-aligned; translation and scale in their units).
 inline double maxDifference(const Clip& a, const Clip& b) {

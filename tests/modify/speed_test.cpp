@@ -1,0 +1,141 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/pose.hpp"
+#include "modify/speed.hpp"
+#include "modify/synthetic_humanoid.hpp"
+#include "segment/effector_signals.hpp"
+
+namespace emotionize {
+namespace {
+
+using test::maxDifference;
+using test::syntheticHumanoid;
+
+void expectMonotone(const TimeWarp& warp, int sourceFrames) {
+  ASSERT_FALSE(warp.source_frame.empty());
+  EXPECT_EQ(warp.source_frame.front(), 0.0);
+  EXPECT_EQ(warp.source_frame.back(), sourceFrames - 1);
+  for (size_t i = 1; i < warp.source_frame.size(); ++i) {
+    EXPECT_GE(warp.source_frame[i], warp.source_frame[i - 1]) << "output frame " << i;
+  }
+}
+
+TEST(Speed, IdentityWarpReturnsTheInput) {
+  const auto h = syntheticHumanoid();
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, {}, h.clip.fps);
+  ASSERT_EQ(warp.outputFrameCount(), h.clip.frameCount());
+  for (int i = 0; i < warp.outputFrameCount(); ++i) {
+    EXPECT_EQ(warp.source_frame[i], i);
+  }
+  EXPECT_EQ(maxDifference(resampleClip(h.clip, warp), h.clip), 0.0);
+}
+
+TEST(Speed, TempoTwoHalvesTheDuration) {
+  const auto h = syntheticHumanoid();
+  SpeedSettings settings;
+  settings.tempo_factor = 2.0;
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, settings, h.clip.fps);
+  expectMonotone(warp, h.clip.frameCount());
+  const Clip out = resampleClip(h.clip, warp);
+  EXPECT_EQ(out.frameCount(), 31);
+  EXPECT_DOUBLE_EQ(out.duration(), h.clip.duration() / 2.0);
+  // Output frame i shows source frame 2i.
+  for (int i = 0; i < out.frameCount(); ++i) {
+    EXPECT_NEAR(warp.source_frame[i], 2.0 * i, 1e-9);
+  }
+  EXPECT_EQ(out.skeleton.names, h.clip.skeleton.names);
+  EXPECT_FALSE(out.validate().has_value());
+}
+
+TEST(Speed, CategoryFactorChangesOnlyItsPeriods) {
+  // Periods of 15 frames (0.5 s), alternately outgoing and incoming.
+  const auto h = syntheticHumanoid();
+  SpeedSettings settings;
+  settings.outgoing_factor = 0.5; // outgoing periods last 1 s instead of 0.5 s
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, settings, h.clip.fps);
+  expectMonotone(warp, h.clip.frameCount());
+  EXPECT_EQ(warp.outputFrameCount(), 2 * 30 + 2 * 15 + 1);
+  EXPECT_NEAR(outputFrameOf(warp, 15), 30.0, 1e-9);
+  EXPECT_NEAR(outputFrameOf(warp, 30), 45.0, 1e-9);
+  const Segmentation moved = warpSegmentation(h.segmentation, warp);
+  EXPECT_EQ(moved.periods[1].start_frame, 30);
+  EXPECT_EQ(moved.periods[1].end_frame, 45);
+  EXPECT_EQ(moved.periods.back().end_frame, warp.outputFrameCount() - 1);
+}
+
+// Coefficient of variation of the main effector's speed (body space) over the clip.
+double speedVariation(const Clip& clip, const HumanoidMapping& mapping) {
+  const auto path = bodyTrack(computeModelTracks(clip), mapping, mapping.joint(Role::rightHand));
+  std::vector<double> speed;
+  for (size_t k = 1; k < path.size(); ++k) {
+    speed.push_back(glm::distance(path[k], path[k - 1]));
+  }
+  double mean = 0.0;
+  for (const double v : speed) {
+    mean += v;
+  }
+  mean /= static_cast<double>(speed.size());
+  double variance = 0.0;
+  for (const double v : speed) {
+    variance += (v - mean) * (v - mean);
+  }
+  return std::sqrt(variance / static_cast<double>(speed.size())) / mean;
+}
+
+TEST(Speed, SustainedEvensTheVelocityAndSuddenSharpensIt) {
+  const auto h = syntheticHumanoid(30.0F);
+  const double captured = speedVariation(h.clip, h.mapping);
+  SpeedSettings sustained;
+  sustained.acceleration_sharpness = -1.0;
+  SpeedSettings sudden;
+  sudden.acceleration_sharpness = 1.0;
+  const TimeWarp even = buildTimeWarp(h.clip, h.mapping, h.segmentation, sustained, 30.0);
+  const TimeWarp sharp = buildTimeWarp(h.clip, h.mapping, h.segmentation, sudden, 30.0);
+  expectMonotone(even, h.clip.frameCount());
+  expectMonotone(sharp, h.clip.frameCount());
+  // Shaping redistributes time inside periods; each period keeps its duration.
+  EXPECT_EQ(even.outputFrameCount(), h.clip.frameCount());
+  EXPECT_NEAR(outputFrameOf(even, 15), 15.0, 1e-6);
+  EXPECT_LT(speedVariation(resampleClip(h.clip, even), h.mapping), 0.6 * captured);
+  EXPECT_GT(speedVariation(resampleClip(h.clip, sharp), h.mapping), 1.3 * captured);
+}
+
+TEST(Speed, OutputFpsResamplesFromTheSourceAndKeepsLoops) {
+  const auto h = syntheticHumanoid();
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, {}, 60.0);
+  const Clip out = resampleClip(h.clip, warp);
+  EXPECT_EQ(out.frameCount(), 121);
+  EXPECT_EQ(out.fps, 60.0);
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    for (int j = 0; j < out.jointCount(); ++j) {
+      EXPECT_LT(test::quatDistance(out.local(2 * k, j).rotation, h.clip.local(k, j).rotation),
+                1e-6F);
+    }
+  }
+  const int last = out.frameCount() - 1;
+  for (int j = 0; j < out.jointCount(); ++j) {
+    EXPECT_LT(test::quatDistance(out.local(0, j).rotation, out.local(last, j).rotation), 1e-5F);
+  }
+}
+
+TEST(Speed, RootMotionFollowsTheWarp) {
+  auto h = syntheticHumanoid();
+  const int hips = h.mapping.joint(Role::hips);
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    h.clip.local(k, hips).translation.z = 0.05F * static_cast<float>(k); // walking forward
+  }
+  SpeedSettings slow;
+  slow.tempo_factor = 0.5;
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, slow, 30.0);
+  const Clip out = resampleClip(h.clip, warp);
+  EXPECT_EQ(out.frameCount(), 121);
+  // Same ground covered, in twice the time.
+  EXPECT_NEAR(out.local(120, hips).translation.z, 3.0F, 1e-5F);
+  EXPECT_NEAR(out.local(60, hips).translation.z, 1.5F, 1e-5F);
+}
+
+} // namespace
+} // namespace emotionize
