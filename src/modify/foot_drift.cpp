@@ -1,6 +1,7 @@
 #include "modify/foot_drift.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/pose.hpp"
 
@@ -13,6 +14,18 @@ float horizontalDrift(std::span<const glm::vec3> positions, const glm::vec3& up)
     drift = std::max(drift, glm::length(offset - glm::dot(offset, up) * up));
   }
   return drift;
+}
+
+glm::vec3 verticalAxis(const glm::vec3& characterUp) {
+  int axis = 1;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(characterUp[i]) > std::abs(characterUp[axis])) {
+      axis = i;
+    }
+  }
+  glm::vec3 vertical{0.0F};
+  vertical[axis] = characterUp[axis] < 0.0F ? -1.0F : 1.0F;
+  return vertical;
 }
 
 std::vector<glm::vec3> jointTrack(const Clip& clip, int joint, int first, int last) {

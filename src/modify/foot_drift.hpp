@@ -15,6 +15,11 @@ namespace emotionize {
 // positions: one per frame of the interval, model space. up: unit vector.
 [[nodiscard]] float horizontalDrift(std::span<const glm::vec3> positions, const glm::vec3& up);
 
+// The world axis (+-X, +-Y, +-Z) nearest to the character's up: the vertical for floors and
+// horizontal drift. The character frame's up leans with the first frame's posture (a walker
+// leaning 5 degrees forward would otherwise see the floor rise along its path).
+[[nodiscard]] glm::vec3 verticalAxis(const glm::vec3& characterUp);
+
 // Model-space positions of `joint` over frames first..last (inclusive) of a clip.
 [[nodiscard]] std::vector<glm::vec3> jointTrack(const Clip& clip, int joint, int first, int last);
 

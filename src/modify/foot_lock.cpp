@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/pose.hpp"
+#include "modify/foot_drift.hpp"
 
 namespace emotionize {
 namespace {
@@ -143,7 +144,7 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
     }
   }
 
-  const glm::vec3 up = mapping.frame.up;
+  const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
   const std::vector<Floors> floors = sourceFloors(source, legs, up);
   const int joints = output.jointCount();
