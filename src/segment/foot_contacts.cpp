@@ -9,6 +9,11 @@
 namespace emotionize {
 namespace {
 
+// The floor is level in the clip's own space (+Y up by the Clip's rules); the character frame's
+// up leans with the posture, and over a few metres of walking a lean of a few degrees would
+// tilt the floor by tens of centimetres.
+const glm::vec3 kWorldUp{0.0F, 1.0F, 0.0F};
+
 struct JointSignal {
   std::vector<float> height; // above the clip's own floor, metres
   std::vector<float> horizontal_speed;
@@ -44,9 +49,9 @@ std::vector<JointSignal> signalsOf(const ModelTracks& tracks, const HumanoidMapp
     }
     const std::vector<glm::vec3> track = gaussianSmooth(tracks.track(mapping.joint(role)), sigma);
     JointSignal signal;
-    signal.height = heights(track, mapping.frame.up);
+    signal.height = heights(track, kWorldUp);
     for (glm::vec3 v : velocities(track, fps)) {
-      v -= glm::dot(v, mapping.frame.up) * mapping.frame.up;
+      v -= glm::dot(v, kWorldUp) * kWorldUp;
       signal.horizontal_speed.push_back(glm::length(v));
     }
     const float own_floor = percentile5(signal.height);

@@ -7,9 +7,10 @@
 // horizontal speed is near zero, with hysteresis: it plants when its height above the floor is
 // below `plant_height_m` and its speed below `plant_speed_mps`, and lifts when either exceeds
 // the lift threshold. The floor is, per joint kind (foot or toes), the lower of the two sides'
-// 5th-percentile heights along the character's up axis. A side is planted while its foot or
-// toes is; intervals shorter than `min_contact_frames` are dropped. Thresholds are relative to
-// body height and fps (contactThresholds).
+// 5th-percentile heights along the clip's +Y (not the character's up, which leans with the
+// posture). A side is planted while its foot or toes is; intervals shorter than
+// `min_contact_frames` are dropped. Thresholds are relative to body height and fps
+// (contactThresholds).
 
 #include <vector>
 

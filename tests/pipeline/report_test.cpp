@@ -1,0 +1,182 @@
+// The report document: schema validity (ajv via scripts/validate-report.mjs), key order and
+// byte-stable formatting.
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "io/bvh_reader.hpp"
+#include "mapping/joint_mapper.hpp"
+#include "mapping/mapping_json.hpp"
+#include "pipeline/report.hpp"
+#include "segment/segmenter.hpp"
+#include "segment/synthetic_body.hpp"
+#include "support/test_paths.hpp"
+
+namespace emotionize {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+CommandResult run(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) {
+    return result;
+  }
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    result.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+// Writes `text` to a fresh file in the test's temporary folder and validates it with ajv.
+CommandResult validate(const std::string& text, const std::string& name) {
+  const fs::path file = fs::path(::testing::TempDir()) / name;
+  std::ofstream(file) << text;
+  const fs::path script = test::sourceDir() / "scripts" / "validate-report.mjs";
+  return run("node '" + script.string() + "' '" + file.string() + "'");
+}
+
+bool ajvInstalled() {
+  return fs::exists(test::sourceDir() / "node_modules" / "ajv");
+}
+
+#define EMOTIONIZE_REQUIRE_AJV()                                                                   \
+  ASSERT_TRUE(ajvInstalled()) << "node_modules/ajv is missing: run `npm ci` in "                   \
+                              << test::sourceDir() << " to install the report validator"
+
+// A swinging right arm with a 1.2 s period, segmented, with the synthetic mapping.
+struct SyntheticReport {
+  test::SyntheticBody body = test::standingBody(30.0, 121);
+  Segmentation segmentation;
+  ordered_json report;
+
+  SyntheticReport() {
+    const int arm = body.mapping.joint(Role::rightUpperArm);
+    test::animateAboutX(body.clip, arm,
+                        [](double t) { return 0.6 * std::sin(2.0 * test::kPi * t / 1.2) - 0.3; });
+    body.clip.name = "swing";
+    segmentation = segmentClip(body.clip, body.mapping, {});
+    ordered_json emotions = {{"sad", {{"output", "swing.sad.glb"}}}};
+    report = buildReport("clips/Swing.BVH", mappingToJson(body.mapping, body.clip.skeleton),
+                         {{&body.clip, &segmentation, emotions}});
+  }
+};
+
+std::vector<std::string> keys(const ordered_json& object) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : object.items()) {
+    out.push_back(key);
+  }
+  return out;
+}
+
+TEST(Report, SyntheticReportValidatesAgainstTheSchema) {
+  EMOTIONIZE_REQUIRE_AJV();
+  const SyntheticReport r;
+  const CommandResult result = validate(formatReport(r.report), "synthetic.report.json");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+}
+
+TEST(Report, SchemaRejectsAnUnknownCategoryAndAMissingKey) {
+  EMOTIONIZE_REQUIRE_AJV();
+  SyntheticReport r;
+  r.report["animations"][0]["periods"][0]["category"] = "sideways";
+  r.report["animations"][0].erase("fps");
+  const CommandResult result = validate(formatReport(r.report), "broken.report.json");
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("/animations/0/periods/0/category"), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("fps"), std::string::npos) << result.output;
+}
+
+TEST(Report, SharedWalkReportValidatesAgainstTheSchema) {
+  const std::string walk = "bandai-namco/calibration/dataset-1_walk_normal_001.bvh";
+  EMOTIONIZE_REQUIRE_SHARED(walk);
+  EMOTIONIZE_REQUIRE_AJV();
+  Result<MotionFile> file = readBvh(test::sharedData(walk), {});
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  const Clip& clip = file->clips.front();
+  Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
+  ASSERT_TRUE(mapping.ok()) << mapping.error().message();
+  const Segmentation segmentation = segmentClip(clip, *mapping, {});
+  const ordered_json report =
+      buildReport(file->path, mappingToJson(*mapping, clip.skeleton), {{&clip, &segmentation}});
+  EXPECT_EQ(report["animations"][0]["foot_contacts"].size(), 13U);
+  const CommandResult result = validate(formatReport(report), "walk.report.json");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+}
+
+TEST(Report, KeysComeInTheDocumentedOrder) {
+  const SyntheticReport r;
+  EXPECT_EQ(keys(r.report), (std::vector<std::string>{"schema", "input", "mapping", "animations"}));
+  EXPECT_EQ(r.report["schema"], "emotionize-report/1");
+  EXPECT_EQ(r.report["input"]["path"], "clips/Swing.BVH");
+  EXPECT_EQ(r.report["input"]["format"], "bvh");
+  const ordered_json& animation = r.report["animations"][0];
+  EXPECT_EQ(keys(animation),
+            (std::vector<std::string>{"name", "fps", "frames", "duration_s", "start_s",
+                                      "main_effector", "periods", "foot_contacts", "emotions"}));
+  EXPECT_EQ(keys(animation["periods"][0]),
+            (std::vector<std::string>{"start_frame", "end_frame", "start_s", "end_s", "category",
+                                      "peak_speed_mps", "path_length_m"}));
+  EXPECT_EQ(keys(animation["foot_contacts"][0]),
+            (std::vector<std::string>{"side", "start_frame", "end_frame", "start_s", "end_s"}));
+  EXPECT_EQ(animation["main_effector"]["role"], "rightHand");
+  EXPECT_EQ(animation["main_effector"]["joint"], "Hand_R");
+  EXPECT_EQ(animation["emotions"]["sad"]["output"], "swing.sad.glb");
+  EXPECT_EQ(animation["frames"], 121);
+  EXPECT_EQ(animation["periods"].size(), r.segmentation.periods.size());
+}
+
+TEST(Report, FormattingIsStableAndRoundsToSixSignificantDigits) {
+  const SyntheticReport r;
+  const std::string text = formatReport(r.report);
+  EXPECT_EQ(text, formatReport(r.report));
+  EXPECT_EQ(text, formatReport(ordered_json::parse(text))) << "reading back changes nothing";
+  EXPECT_EQ(text.back(), '\n');
+
+  const ordered_json numbers = {{"third", 1.0 / 3.0},
+                                {"big", 123456789.0},
+                                {"count", 7},
+                                {"tiny", 1.23456789e-7},
+                                {"negative_zero", -0.0}};
+  EXPECT_EQ(formatReport(numbers), "{\n"
+                                   "  \"third\": 0.333333,\n"
+                                   "  \"big\": 123457000.0,\n"
+                                   "  \"count\": 7,\n"
+                                   "  \"tiny\": 1.23457e-07,\n"
+                                   "  \"negative_zero\": 0.0\n"
+                                   "}\n");
+}
+
+TEST(Report, PeriodTimesFollowTheClipsTimeBase) {
+  SyntheticReport r;
+  r.body.clip.start_time_s = 1.5;
+  const ordered_json report = buildReport("a.glb", ordered_json::object(),
+                                          {{&r.body.clip, &r.segmentation}, {nullptr, nullptr}});
+  ASSERT_EQ(report["animations"].size(), 1U) << "entries without a clip are skipped";
+  const ordered_json& period = report["animations"][0]["periods"][1];
+  EXPECT_DOUBLE_EQ(period["start_s"].get<double>(),
+                   1.5 + r.segmentation.periods[1].start_frame / 30.0);
+  EXPECT_EQ(report["input"]["format"], "glb");
+}
+
+} // namespace
+} // namespace emotionize
