@@ -40,8 +40,8 @@ TEST(Range, FactorZeroHoldsThePeriodMeanPose) {
   for (int k = 0; k < clip.frameCount(); ++k) {
     EXPECT_LT(test::quatDistance(clip.local(k, arm).rotation, mean), 1e-5F) << "frame " << k;
   }
-  // The swing is symmetric, so the mean is the straight arm.
-  EXPECT_NEAR(angleAboutX(mean), 0.0F, 1e-3F);
+  // Two full cosine cycles average to zero; the repeated end frame adds -20/61 degrees.
+  EXPECT_NEAR(angleAboutX(mean), -20.0F / 61.0F, 1e-3F);
 }
 
 TEST(Range, FactorTwoDoublesASwingAboutItsMean) {
@@ -51,9 +51,10 @@ TEST(Range, FactorTwoDoublesASwingAboutItsMean) {
   settings.scale_B = 2.0;
   applyRange(clip, h.mapping, onePeriod(clip), settings);
   const int arm = h.mapping.joint(Role::rightUpperArm);
+  const float mean = -20.0F / 61.0F; // see FactorZeroHoldsThePeriodMeanPose
   for (int k = 0; k < clip.frameCount(); ++k) {
     EXPECT_NEAR(angleAboutX(clip.local(k, arm).rotation),
-                2.0F * angleAboutX(h.clip.local(k, arm).rotation), 1e-2F)
+                mean + 2.0F * (angleAboutX(h.clip.local(k, arm).rotation) - mean), 1e-2F)
         << "frame " << k;
   }
   // Category A (the forearm) was not asked to change.
@@ -70,10 +71,12 @@ TEST(Range, RoleOverrideBeatsTheCategory) {
   applyRange(clip, h.mapping, onePeriod(clip), settings);
   const int arm = h.mapping.joint(Role::rightUpperArm);
   const int leg = h.mapping.joint(Role::leftUpperLeg);
+  // The left thigh swings with the right arm: both average -20/61 degrees over the clip.
+  const float armMean = -20.0F / 61.0F;
   EXPECT_NEAR(angleAboutX(clip.local(7, arm).rotation),
-              0.5F * angleAboutX(h.clip.local(7, arm).rotation), 1e-2F);
+              armMean + 0.5F * (angleAboutX(h.clip.local(7, arm).rotation) - armMean), 1e-2F);
   EXPECT_NEAR(angleAboutX(clip.local(7, leg).rotation),
-              2.0F * angleAboutX(h.clip.local(7, leg).rotation), 1e-2F);
+              armMean + 2.0F * (angleAboutX(h.clip.local(7, leg).rotation) - armMean), 1e-2F);
 }
 
 TEST(Range, PivotIsThePeriodMeanAwayFromBoundariesAndContinuousAcrossThem) {

@@ -22,8 +22,9 @@ inline glm::quat aboutX(float degrees) {
 }
 
 // 61 frames at 30 fps. The right arm swings about the character's right axis by
-// swing_deg · sin (two full cycles), the thighs swing in opposition, the hips bob by 2 cm.
-// Periods: four quarter-clip periods, alternately outgoing and incoming.
+// swing_deg · cos (two full cycles), the thighs swing in opposition, the hips bob by 2 cm.
+// Periods: the four half-swings between the extremes (frames 0, 15, 30, 45, 60), alternately
+// outgoing and incoming.
 inline SyntheticHumanoid syntheticHumanoid(float swing_deg = 20.0F) {
   SyntheticHumanoid h;
   Skeleton& s = h.clip.skeleton;
@@ -64,10 +65,10 @@ inline SyntheticHumanoid syntheticHumanoid(float swing_deg = 20.0F) {
   const int rightLowerArm = h.mapping.joint(Role::rightLowerArm);
   for (int k = 0; k < 61; ++k) {
     const float phase = 2.0F * 3.14159265F * static_cast<float>(k) / 30.0F;
-    h.clip.local(k, rightUpperArm).rotation = aboutX(-swing_deg * std::sin(phase));
-    h.clip.local(k, rightLowerArm).rotation = aboutX(-10.0F - 10.0F * std::sin(phase));
-    h.clip.local(k, leftLeg).rotation = aboutX(-swing_deg * std::sin(phase));
-    h.clip.local(k, rightLeg).rotation = aboutX(swing_deg * std::sin(phase));
+    h.clip.local(k, rightUpperArm).rotation = aboutX(-swing_deg * std::cos(phase));
+    h.clip.local(k, rightLowerArm).rotation = aboutX(-10.0F - 10.0F * std::cos(phase));
+    h.clip.local(k, leftLeg).rotation = aboutX(-swing_deg * std::cos(phase));
+    h.clip.local(k, rightLeg).rotation = aboutX(swing_deg * std::cos(phase));
     h.clip.local(k, hips).translation.y = 1.0F + 0.02F * std::cos(2.0F * phase);
   }
   h.segmentation.main_effector = Role::rightHand;
