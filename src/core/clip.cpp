@@ -47,16 +47,19 @@ std::optional<std::string> Clip::validate() const {
   for (int k = 0; k < frameCount(); ++k) {
     for (int j = 0; j < jointCount(); ++j) {
       const Transform& t = local(k, j);
-      const std::string at = "frame " + std::to_string(k) + ", joint '" + skeleton.names[j] + "'";
+      // Built only on failure: validate() runs on every clip, per frame and joint.
+      const auto at = [&] {
+        return "frame " + std::to_string(k) + ", joint '" + skeleton.names[j] + "'";
+      };
       const float norm = glm::length(t.rotation);
       if (!finite(t.translation) || !finite(t.scale) || !std::isfinite(norm)) {
-        return at + ": value is not finite";
+        return at() + ": value is not finite";
       }
       if (std::abs(norm - 1.0F) > 1e-3F) {
-        return at + ": rotation is not a unit quaternion (length " + std::to_string(norm) + ")";
+        return at() + ": rotation is not a unit quaternion (length " + std::to_string(norm) + ")";
       }
       if (k > 0 && glm::dot(t.rotation, local(k - 1, j).rotation) < 0.0F) {
-        return at + ": rotation flips hemisphere from the previous frame";
+        return at() + ": rotation flips hemisphere from the previous frame";
       }
     }
   }
