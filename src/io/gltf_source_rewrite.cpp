@@ -2,13 +2,21 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <string>
+#include <utility>
+
+#include "io/gltf_accessor.hpp"
 
 namespace emotionize {
 namespace {
 
 namespace tg = tinygltf;
+
+// Key times this close count as the same (float keys of a few minutes are exact to ~1e-5 s).
+constexpr double kSameTime_s = 1e-4;
 
 // Every accessor index the document holds outside extension objects: meshes, morph targets,
 // skins and the animations currently in the model.
@@ -127,6 +135,64 @@ void keepWeightsChannels(const tg::Animation& from, tg::Animation& to) {
   }
 }
 
+// The earliest and latest key over all samplers of a source animation: the span its clip has.
+Result<std::pair<double, double>> keySpan(const tg::Model& model, const tg::Animation& animation,
+                                          const std::string& where) {
+  double first = std::numeric_limits<double>::infinity();
+  double last = -first;
+  for (size_t s = 0; s < animation.samplers.size(); ++s) {
+    Result<AccessorFloats> times = readAccessorFloats(
+        model, animation.samplers[s].input, where + ".samplers[" + std::to_string(s) + "].input");
+    if (!times.ok()) {
+      return times.error();
+    }
+    for (const float t : times->values) {
+      first = std::min(first, static_cast<double>(t));
+      last = std::max(last, static_cast<double>(t));
+    }
+  }
+  return std::pair{first, last};
+}
+
+// New key times for the kept weights samplers of `to` (indices into to.samplers) when the clip
+// no longer spans its source animation's keys: stretched linearly onto the clip's span, since
+// the exact time warp is not known here. Those samplers' inputs are unset (-1) until the times
+// are written, so the old time accessors count as unused.
+Result<std::vector<std::pair<int, std::vector<float>>>>
+retimeWeights(const tg::Model& model, const tg::Animation& from, int fromIndex, const Clip& clip,
+              tg::Animation& to) {
+  std::vector<std::pair<int, std::vector<float>>> retimed;
+  if (to.samplers.empty()) {
+    return retimed;
+  }
+  const std::string where = "animations[" + std::to_string(fromIndex) + "]";
+  Result<std::pair<double, double>> span = keySpan(model, from, where);
+  if (!span.ok()) {
+    return span.error();
+  }
+  const auto [first, last] = span.value();
+  const double start = clip.start_time_s;
+  const double end = clip.start_time_s + clip.duration();
+  if (std::abs(first - start) <= kSameTime_s && std::abs(last - end) <= kSameTime_s) {
+    return retimed;
+  }
+  const double stretch = last > first ? (end - start) / (last - first) : 1.0;
+  for (size_t s = 0; s < to.samplers.size(); ++s) {
+    Result<AccessorFloats> times =
+        readAccessorFloats(model, to.samplers[s].input, where + " weights input");
+    if (!times.ok()) {
+      return times.error();
+    }
+    std::vector<float> moved;
+    for (const float t : times->values) {
+      moved.push_back(static_cast<float>(start + (t - first) * stretch));
+    }
+    retimed.emplace_back(static_cast<int>(s), std::move(moved));
+    to.samplers[s].input = -1;
+  }
+  return retimed;
+}
+
 // Drops what only the replaced animations used, so the validator sees no unused objects.
 void dropReplacedAnimationData(tg::Model& model, const std::vector<tg::Animation>& replaced) {
   const std::vector<bool> usedAccessors = referenced(model, model.accessors.size(), accessorRefs);
@@ -233,18 +299,31 @@ Result<std::vector<tg::Animation>> rewriteSourceDocument(const GltfSource& sourc
   const std::vector<tg::Animation> replaced = std::move(model.animations);
   model.animations.assign(clips.size(), tg::Animation{});
   std::vector<bool> taken(replaced.size(), false);
+  std::vector<std::vector<std::pair<int, std::vector<float>>>> retimed(clips.size());
   for (size_t i = 0; i < clips.size(); ++i) {
     const int k = matchingAnimation(replaced, clips[i].name, taken);
-    if (k >= 0) {
-      taken[k] = true;
-      keepWeightsChannels(replaced[k], model.animations[i]);
+    if (k < 0) {
+      continue;
     }
+    taken[k] = true;
+    keepWeightsChannels(replaced[k], model.animations[i]);
+    auto times = retimeWeights(source.model, replaced[k], k, clips[i], model.animations[i]);
+    if (!times.ok()) {
+      return times.error();
+    }
+    retimed[i] = std::move(times.value());
   }
   if (!holdsIndicesInExtensions(model)) {
     dropReplacedAnimationData(model, replaced);
   }
   if (Status status = packBuffers(model, buffer); !status.ok()) {
     return status.error();
+  }
+  for (size_t i = 0; i < clips.size(); ++i) {
+    for (const auto& [sampler, times] : retimed[i]) {
+      model.animations[i].samplers[sampler].input =
+          buffer.addFloats(times, TINYGLTF_TYPE_SCALAR, GltfBuffer::withMinMax);
+    }
   }
   std::vector<tg::Animation> animations = std::move(model.animations);
   model.animations.clear();

@@ -7,16 +7,16 @@
 // extensions, extras and names. Only the animations are replaced, one per clip in order, named
 // after the clip; channel targets are the nodes the clip's joints came from
 // (source.joint_node). Morph-target "weights" channels of the source animation with the same
-// name (or the same index when the source animation had no name) are kept unchanged, since a
-// Clip does not carry them. Accessors and buffer views that only the replaced animations used
-// are dropped and all buffers are packed into one. Indices held inside extension objects are
-// not remapped, so documents whose extensions point at accessors or buffer views (Draco,
-// meshopt) are refused.
+// name are kept, since a Clip does not carry them (stretched onto the clip's time span when a
+// time warp changed it). Accessors and buffer views only the replaced animations used are dropped
+// and all buffers are packed into one; details in io/gltf_source_rewrite.hpp.
 //
 // Without a source (BVH input): one node per joint (names and rest transforms kept), one skin
-// over all joints with inverse bind matrices of the rest pose, and unless !body_mesh a
-// procedural body (io/body_mesh.hpp) on an untransformed root node, so viewers show a figure.
-// All clips must share the first clip's skeleton.
+// over all joints with inverse bind matrices of the rest pose (so importers such as Blender's
+// build an armature), and unless !body_mesh a procedural body (io/body_mesh.hpp) on an
+// untransformed root node, so viewers show a figure. A skeleton with several roots gets no skin
+// and no body, since a skin's joints must share a root. All clips must share the first clip's
+// skeleton.
 //
 // Animation rules: per clip one time accessor (times = clip.timeOf(k), with min/max) shared by
 // its samplers; LINEAR samplers for translation, rotation (unit quaternions, [x, y, z, w]) and

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -275,6 +276,48 @@ TEST_P(GltfRoundTrip, KeepsNodeWorldTransformsAndTheDocument) {
     ASSERT_TRUE(converted.input.gltf && converted.output.gltf);
     expectSameWorldTransforms(converted.input, converted.output);
     expectDocumentSurvives(*converted.input.gltf, *converted.output.gltf);
+  }
+}
+
+// The largest key time of every sampler of every animation, by channel target path.
+std::vector<std::map<std::string, float>> lastKeyByPath(const tinygltf::Model& model) {
+  std::vector<std::map<std::string, float>> out;
+  for (const tinygltf::Animation& animation : model.animations) {
+    std::map<std::string, float>& last = out.emplace_back();
+    for (const tinygltf::AnimationChannel& channel : animation.channels) {
+      const tinygltf::Accessor& input = model.accessors[animation.samplers[channel.sampler].input];
+      last[channel.target_path] =
+          std::max(last[channel.target_path], static_cast<float>(input.maxValues.at(0)));
+    }
+  }
+  return out;
+}
+
+// A clip played twice as fast takes the morph-target weights channels along: they end with it.
+TEST(RoundTrip, WeightsChannelsFollowATimeWarpedClip) {
+  EMOTIONIZE_REQUIRE_SHARED("gltf/RobotExpressive/RobotExpressive.glb");
+  Result<MotionFile> input = readGltf(test::sharedData("gltf/RobotExpressive/RobotExpressive.glb"));
+  ASSERT_TRUE(input.ok()) << input.error().message();
+  std::vector<Clip> faster = input->clips;
+  for (Clip& clip : faster) {
+    clip.fps *= 2.0;
+  }
+  Result<std::vector<unsigned char>> bytes = encodeGltf(faster, input->gltf.get(), {});
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err;
+  std::string warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn, bytes->data(),
+                                          static_cast<unsigned>(bytes->size())))
+      << err;
+  const std::vector<std::map<std::string, float>> last = lastKeyByPath(model);
+  ASSERT_EQ(last.size(), faster.size());
+  for (size_t i = 0; i < faster.size(); ++i) {
+    const float end = static_cast<float>(faster[i].timeOf(faster[i].frameCount() - 1));
+    ASSERT_EQ(last[i].count("weights"), 1U) << faster[i].name;
+    EXPECT_NEAR(last[i].at("weights"), end, 1e-5F) << faster[i].name;
+    EXPECT_NEAR(last[i].at("rotation"), end, 1e-5F) << faster[i].name;
   }
 }
 
