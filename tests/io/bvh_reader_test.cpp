@@ -107,6 +107,23 @@ TEST(BvhReader, ParsesJointNamesWithSpacesAndSnapsFps) {
   EXPECT_EQ(file->notes[0], "metres detected (skeleton height 1 units); no scaling");
 }
 
+TEST(BvhReader, RefusesAClipBeyondTheTransformLimit) {
+  // 300 End Sites under a one-channel root and 60000 one-value frame lines: the text is small
+  // but the clip would hold 18 million transforms.
+  std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+  for (int i = 0; i < 300; ++i) {
+    text += "End Site\n{\nOFFSET 0 1 0\n}\n";
+  }
+  text += "}\nMOTION\nFrames: 60000\nFrame Time: 0.01\n";
+  for (int i = 0; i < 60000; ++i) {
+    text += "0\n";
+  }
+  const Result<MotionFile> file = parseBvh(text, "wide.bvh", {});
+  ASSERT_FALSE(file.ok());
+  EXPECT_EQ(file.error().message(), "wide.bvh:1208:9: expected at most 16777216 joint transforms "
+                                    "in the clip, found 60000 frames of 301 joints");
+}
+
 TEST(BvhReader, ScaleOptionOverridesDetection) {
   BvhReadOptions options;
   options.scale_to_metres = 0.02;
