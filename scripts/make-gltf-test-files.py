@@ -267,6 +267,8 @@ def broken_files():
         {"count": 1000000000}) or d["accessors"][1].pop("bufferView"))
     mutate("duplicate_target.gltf", lambda d: d["animations"][0]["channels"].append(
         copy.deepcopy(d["animations"][0]["channels"][0])))
+    mutate("image_view_past_buffer.gltf", lambda d: d["bufferViews"][1].update(
+        {"byteLength": 400}) or d.update({"images": [{"bufferView": 1, "mimeType": "image/png"}]}))
     mutate("uri_outside_folder.gltf", set_in("buffers", 0, "uri", "../outside.bin"))
     mutate("uri_outside_encoded.gltf", set_in("buffers", 0, "uri", "sub/%2E%2E/%2E%2E/outside.bin"))
     mutate("uri_absolute.gltf", set_in("buffers", 0, "uri", "/etc/hostname"))

@@ -48,10 +48,23 @@ bool fencedReadWholeFile(std::vector<unsigned char>* out, std::string* err, cons
   return tinygltf::ReadWholeFile(out, err, file, nullptr);
 }
 
-// Keeps the encoded image bytes for the writer instead of decoding them.
-bool keepImageEncoded(tinygltf::Image* image, const int /*index*/, std::string* /*err*/,
+// Keeps the encoded image bytes for the writer instead of decoding them. tinygltf hands over an
+// image's bufferView bytes without checking that the view fits its buffer (`user` is the model
+// being loaded, whose buffers and views are already parsed), so that is checked here first.
+bool keepImageEncoded(tinygltf::Image* image, const int index, std::string* err,
                       std::string* /*warn*/, int /*width*/, int /*height*/,
-                      const unsigned char* bytes, int size, void* /*user*/) {
+                      const unsigned char* bytes, int size, void* user) {
+  if (image->bufferView >= 0) {
+    const auto& model = *static_cast<const tinygltf::Model*>(user);
+    const tinygltf::BufferView& view = model.bufferViews[image->bufferView];
+    const std::size_t bufferSize = model.buffers[view.buffer].data.size();
+    if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset) {
+      *err += "images[" + std::to_string(index) + "]: buffer view " +
+              std::to_string(image->bufferView) + " lies past the end of buffer " +
+              std::to_string(view.buffer) + "\n";
+      return false;
+    }
+  }
   if (size > 0) {
     image->image.assign(bytes, bytes + size);
   }
@@ -232,11 +245,11 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path, bool binary) {
   if (error) {
     return Error{path.string(), "cannot resolve the file's folder: " + error.message()};
   }
+  GltfDocument document;
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(keepImageEncoded, nullptr);
+  loader.SetImageLoader(keepImageEncoded, &document.model);
   loader.SetFsCallbacks(tinygltf::FsCallbacks{
       tinygltf::FileExists, keepFilePath, fencedReadWholeFile, tinygltf::WriteWholeFile, &fence});
-  GltfDocument document;
   std::string err;
   std::string warn;
   const auto length = static_cast<unsigned int>(bytes.size());

@@ -78,6 +78,8 @@ const BrokenFile kBrokenFiles[] = {
      "1 is 2, expected less than its count 2"},
     {"too_long.gltf", "too_long.gltf: animations[0]: 1e+07 s at 1 fps with 2 joints needs 2e+07 "
                       "joint-frames, more than the limit of 16777216"},
+    {"image_view_past_buffer.gltf", "image_view_past_buffer.gltf: tinygltf: images[0]: buffer "
+                                    "view 1 lies past the end of buffer 0"},
     {"uri_outside_folder.gltf", "uri_outside_folder.gltf: buffers[0].uri: '../outside.bin' "
                                 "points outside the input's folder"},
     {"uri_outside_encoded.gltf", "uri_outside_encoded.gltf: buffers[0].uri: "
