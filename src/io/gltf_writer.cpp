@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <exception>
 #include <sstream>
 #include <string>
 
@@ -159,6 +159,13 @@ Status checkClips(const std::vector<Clip>& clips, const GltfSource* source) {
                                 " joints, expected one per node of the source document (" +
                                 std::to_string(source->joint_node.size()) + ")"};
       }
+      const auto nodes = static_cast<int>(source->model.nodes.size());
+      for (const int node : source->joint_node) {
+        if (node < 0 || node >= nodes) {
+          return Error{where, "maps a joint to node " + std::to_string(node) +
+                                  ", which the source document does not have"};
+        }
+      }
     } else if (clip.skeleton.names != clips[0].skeleton.names ||
                clip.skeleton.parents != clips[0].skeleton.parents) {
       return Error{where, "has a different skeleton than clip 0; clips written to one document "
@@ -274,8 +281,13 @@ Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer con
   gltf.SetImageWriter(nullptr, nullptr);
   std::ostringstream stream;
   const bool binary = container == GltfContainer::glb;
-  if (!gltf.WriteGltfSceneToStream(&model, stream, !binary, binary)) {
-    return Error{"", "tinygltf could not serialize the document"};
+  try {
+    if (!gltf.WriteGltfSceneToStream(&model, stream, !binary, binary)) {
+      return Error{"", "tinygltf could not serialize the document"};
+    }
+  } catch (const std::exception& e) { // nlohmann::json refuses names that are not UTF-8
+    return Error{"",
+                 std::string("cannot serialize the document (names must be UTF-8): ") + e.what()};
   }
   const std::string text = std::move(stream).str();
   return std::vector<unsigned char>(text.begin(), text.end());

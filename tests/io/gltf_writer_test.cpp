@@ -226,6 +226,14 @@ TEST(GltfWriter, SourceClipWithWrongJointCountIsRefused) {
       std::string::npos);
 }
 
+TEST(GltfWriter, NameThatIsNotUtf8IsAnErrorNotAnException) {
+  Clip clip = threeJointClip();
+  clip.skeleton.names[2] = "head\xff";
+  Result<std::vector<unsigned char>> bytes = encodeGltf({clip}, nullptr, {});
+  ASSERT_FALSE(bytes.ok());
+  EXPECT_NE(bytes.error().what.find("names must be UTF-8"), std::string::npos);
+}
+
 // Writing a document back over its own source replaces the animation data instead of piling
 // it up: the second generation has exactly as many accessors and views as the first.
 TEST(GltfWriter, RewritingASourceDropsTheReplacedAnimationData) {
