@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/pose.hpp"
 #include "modify/foot_drift.hpp"
@@ -132,16 +133,24 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
                                     const Segmentation& segmentation, int blend_frames) {
   std::vector<LockedContact> locked;
   for (const FootContact& contact : segmentation.contacts) {
+    LockedContact entry{contact, -1, {}, {}};
     const auto leg = std::find_if(legs.begin(), legs.end(),
                                   [&](const LegChain& l) { return l.side == contact.side; });
-    if (leg == legs.end() || contact.start_frame < 0 || contact.end_frame < contact.start_frame ||
-        contact.end_frame >= source.frameCount()) {
-      continue;
+    if (leg == legs.end()) {
+      entry.not_held = "the rig maps no leg chain (upperLeg, lowerLeg, foot) on this side";
+    } else if (contact.start_frame < 0 || contact.end_frame < contact.start_frame ||
+               contact.end_frame >= source.frameCount()) {
+      entry.not_held =
+          "frames outside the source clip (0.." + std::to_string(source.frameCount() - 1) + ")";
+    } else {
+      entry.output = outputFramesOf(contact.start_frame, contact.end_frame, warp);
+      if (entry.output.empty()) {
+        entry.not_held = "no output frame shows this contact";
+      } else {
+        entry.leg = static_cast<int>(leg - legs.begin());
+      }
     }
-    const OutputInterval frames = outputFramesOf(contact.start_frame, contact.end_frame, warp);
-    if (!frames.empty()) {
-      locked.push_back({contact, static_cast<int>(leg - legs.begin()), frames});
-    }
+    locked.push_back(entry);
   }
 
   const glm::vec3 up = verticalAxis(mapping.frame.up);
@@ -154,6 +163,9 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
                                      static_cast<size_t>(joints));
     std::vector<float> weight(legs.size(), 0.0F);
     for (const LockedContact& c : locked) {
+      if (c.leg < 0) {
+        continue;
+      }
       weight[c.leg] = std::max(weight[c.leg], holdWeight(k, c.output, blend_frames));
     }
 

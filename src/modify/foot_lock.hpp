@@ -13,6 +13,7 @@
 // horizontal root motion stays the source's, retimed by the warp, so the planted feet and the
 // pelvis move together as in the source.
 
+#include <string>
 #include <vector>
 
 #include "core/clip.hpp"
@@ -37,12 +38,14 @@ struct LegChain {
 
 struct LockedContact {
   FootContact contact;   // as in the source (source frames)
-  int leg = -1;          // index into the legs passed in
+  int leg = -1;          // index into the legs passed in, -1 when not held
   OutputInterval output; // output frames
+  std::string not_held;  // why the contact was not held (no leg chain for its side, frames
+                         // outside the source, no output frame shows it); empty when held
 };
 
-// Runs the pass over `output` in place; returns the contacts it held (contacts of a side
-// without a leg chain, or with frames outside the source, are left out).
+// Runs the pass over `output` in place; returns every contact of the segmentation, in order,
+// with the output frames it was held over or the reason it was not.
 std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const TimeWarp& warp,
                                     const WarpedSource& warped, const HumanoidMapping& mapping,
                                     const std::vector<LegChain>& legs,
