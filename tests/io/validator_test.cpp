@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/gltf_source.hpp"
 #include "support/conversion.hpp"
 #include "support/gltf_validator.hpp"
 #include "support/test_paths.hpp"
@@ -63,6 +64,70 @@ TEST(Validator, BvhDerivedOutputsAreClean) {
       convertAll({inputs.front()}, text.path(), GltfContainer::gltf);
   outputs.insert(outputs.end(), asText.begin(), asText.end());
   for (const ValidatorReport& report : test::validateGltfFiles(outputs)) {
+    ASSERT_TRUE(report.failure.empty()) << report.failure;
+    EXPECT_EQ(report.errors, 0) << report.summary();
+    EXPECT_EQ(report.warnings, 0) << report.summary();
+  }
+}
+
+// Edge cases no shared file has: a single frame, a clip that never moves, several clips, the
+// skeleton alone, and a source node with a `matrix` that gets animated.
+TEST(Validator, SyntheticEdgeCasesAreClean) {
+  Clip walk;
+  walk.name = "walk";
+  walk.fps = 30.0;
+  walk.skeleton.add("hips", -1, Transform{{0.0F, 1.0F, 0.0F}});
+  walk.skeleton.add("spine", 0, Transform{{0.0F, 0.3F, 0.0F}});
+  walk.skeleton.add("head", 1, Transform{{0.0F, 0.4F, 0.0F}});
+  walk.skeleton.add("leg", 0, Transform{{0.1F, -0.5F, 0.0F}});
+  walk.resizeFrames(10);
+  for (int k = 0; k < walk.frameCount(); ++k) {
+    walk.local(k, 0).translation.z = 0.05F * static_cast<float>(k);
+    walk.local(k, 3).rotation = glm::angleAxis(0.1F * static_cast<float>(k), glm::vec3(1, 0, 0));
+  }
+  Clip still = walk;
+  still.name = "still";
+  still.resizeFrames(4);
+  Clip pose = walk;
+  pose.name = "pose";
+  pose.resizeFrames(1);
+  pose.local(0, 1).rotation = glm::angleAxis(0.3F, glm::vec3(0, 0, 1));
+
+  const ScratchFolder scratch("validator-synthetic");
+  std::vector<fs::path> files;
+  auto write = [&](const std::string& name, const std::vector<Clip>& clips,
+                   const GltfSource* source, GltfWriteOptions options) {
+    const fs::path out = scratch.path() / name;
+    const Status status = writeGltf(out, clips, source, options);
+    ASSERT_TRUE(status.ok()) << status.error().message();
+    files.push_back(out);
+  };
+  write("all.glb", {walk, still, pose}, nullptr, {});
+  write("all.gltf", {walk, still, pose}, nullptr, {GltfContainer::gltf, true});
+  write("pose.glb", {pose}, nullptr, {});
+  write("skeleton.glb", {walk}, nullptr, {GltfContainer::glb, false});
+
+  GltfSource source;
+  source.model.asset.version = "2.0";
+  source.model.nodes.resize(2);
+  source.model.nodes[0].name = "root";
+  source.model.nodes[0].matrix = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 2, 0, 1};
+  source.model.nodes[0].children = {1};
+  source.model.nodes[1].name = "tip";
+  source.model.nodes[1].translation = {0.0, 1.0, 0.0};
+  source.model.scenes.resize(1);
+  source.model.scenes[0].nodes = {0};
+  source.joint_node = {0, 1};
+  source.node_joint = {0, 1};
+  Clip swing;
+  swing.name = "swing";
+  swing.skeleton.add("root", -1, Transform{{0.0F, 2.0F, 0.0F}});
+  swing.skeleton.add("tip", 0, Transform{{0.0F, 1.0F, 0.0F}});
+  swing.resizeFrames(3);
+  swing.local(2, 0).rotation = glm::angleAxis(0.5F, glm::vec3(0, 0, 1));
+  write("matrix.glb", {swing}, &source, {});
+
+  for (const ValidatorReport& report : test::validateGltfFiles(files)) {
     ASSERT_TRUE(report.failure.empty()) << report.failure;
     EXPECT_EQ(report.errors, 0) << report.summary();
     EXPECT_EQ(report.warnings, 0) << report.summary();
