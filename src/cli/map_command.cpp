@@ -1,6 +1,8 @@
 // emotionize map INPUT: shows which joint of INPUT plays each humanoid role and how it was
-// found; --write-json writes the mapping in the format --map reads back.
+// found; --write-json writes the mapping in the format --map reads back
+// (mapping/mapping_json.hpp), a starting point for correcting it by hand.
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -9,6 +11,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
+#include "io/atomic_file.hpp"
+#include "io/motion_reader.hpp"
+#include "mapping/joint_mapper.hpp"
+#include "mapping/mapping_json.hpp"
 
 namespace emotionize {
 namespace {
@@ -20,6 +26,85 @@ struct MapCommandOptions {
   std::string clip;
 };
 
+// The clip named `name`, or the first when no name is given; nullptr when there is none.
+const Clip* chooseClip(const MotionFile& file, const std::string& name) {
+  for (const Clip& clip : file.clips) {
+    if (name.empty() || clip.name == name) {
+      return &clip;
+    }
+  }
+  return nullptr;
+}
+
+std::string clipNames(const MotionFile& file) {
+  std::string names;
+  for (const Clip& clip : file.clips) {
+    names += (names.empty() ? "'" : ", '") + clip.name + "'";
+  }
+  return names.empty() ? "none" : names;
+}
+
+void printTable(const HumanoidMapping& mapping, const Skeleton& skeleton) {
+  std::printf("%-14s %-32s %-10s %s\n", "role", "joint", "found by", "category");
+  for (const RoleInfo& info : roleTable()) {
+    const RoleAssignment& a = mapping.roles[static_cast<int>(info.role)];
+    const std::string joint = a.joint >= 0 ? skeleton.names[a.joint] : "-";
+    std::printf("%-14s %-32s %-10s %s\n", std::string(info.name).c_str(), joint.c_str(),
+                std::string(matchSourceName(a.source)).c_str(),
+                std::string(categoryName(info.category)).c_str());
+  }
+  const CharacterFrame& f = mapping.frame;
+  std::printf("up (%.3f, %.3f, %.3f)  forward (%.3f, %.3f, %.3f)  right (%.3f, %.3f, %.3f)  "
+              "height %.3f m\n",
+              f.up.x, f.up.y, f.up.z, f.forward.x, f.forward.y, f.forward.z, f.right.x, f.right.y,
+              f.right.z, f.height_m);
+}
+
+int runMap(const MapCommandOptions& options) {
+  MappingOverrides overrides;
+  if (!options.map_file.empty()) {
+    Result<MappingOverrides> read = readMappingFile(options.map_file);
+    if (!read) {
+      spdlog::error("{}", read.error().message());
+      return kExitUsage;
+    }
+    overrides = std::move(*read);
+  }
+  Result<MotionFile> file = readMotionFile(options.input, {});
+  if (!file) {
+    spdlog::error("{}", file.error().message());
+    return kExitInputFailed;
+  }
+  for (const std::string& note : file->notes) {
+    spdlog::info("{}: {}", options.input.string(), note);
+  }
+  const Clip* clip = chooseClip(*file, options.clip);
+  if (clip == nullptr) {
+    spdlog::error("{}: no animation named '{}' (animations: {})", options.input.string(),
+                  options.clip, clipNames(*file));
+    return kExitInputFailed;
+  }
+  const Result<HumanoidMapping> mapping = mapHumanoid(*clip, overrides);
+  if (!mapping) {
+    spdlog::error("{}: {}", options.input.string(), mapping.error().message());
+    return kExitInputFailed;
+  }
+  for (const std::string& warning : mapping->warnings) {
+    spdlog::warn("{}: {}", options.input.string(), warning);
+  }
+  printTable(*mapping, clip->skeleton);
+  if (!options.write_json.empty()) {
+    const std::string text = mappingFileJson(*mapping, clip->skeleton).dump(2) + "\n";
+    const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+    if (const Status written = writeFileAtomically(options.write_json, {bytes, text.size()});
+        !written) {
+      spdlog::error("{}", written.error().message());
+      return kExitOutputFailed;
+    }
+  }
+  return kExitSuccess;
+}
+
 } // namespace
 
 Subcommand addMapCommand(CLI::App& app) {
@@ -27,13 +112,10 @@ Subcommand addMapCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("map", "Show the humanoid joint mapping of INPUT");
   sub->add_option("input", options->input, "BVH, glTF or GLB file")->required();
   sub->add_option("--map", options->map_file, "joint mapping to apply (JSON, role -> joint name)");
-  sub->add_option("--write-json", options->write_json, "write the mapping as JSON to this path");
+  sub->add_option("--write-json", options->write_json,
+                  "write the mapping as JSON (role -> joint name, the format --map reads)");
   sub->add_option("--clip", options->clip, "the animation to map (default: the first)");
-  return {sub, [options]() {
-            spdlog::error("{}: the map command needs the motion readers, not linked yet",
-                          options->input.string());
-            return static_cast<int>(kExitInputFailed);
-          }};
+  return {sub, [options]() { return runMap(*options); }};
 }
 
 } // namespace emotionize

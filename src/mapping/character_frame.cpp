@@ -36,12 +36,24 @@ int farthestChild(const RigView& rig, int joint) {
   return best;
 }
 
+// Where a leg meets the ground: its toes, or its foot when it has none.
+int soleOf(const RoleAssignments& roles, Limb leg) {
+  const std::array<Role, 4> r = limbRoles(leg);
+  return jointOf(roles, r[3]) >= 0 ? jointOf(roles, r[3]) : jointOf(roles, r[2]);
+}
+
+// Upper leg to sole along the chain.
 float legLength(const RigView& rig, const RoleAssignments& roles, Limb leg) {
   const std::array<Role, 4> r = limbRoles(leg);
-  const glm::vec3& upper = rig.position(jointOf(roles, r[0]));
-  const glm::vec3& lower = rig.position(jointOf(roles, r[1]));
-  const glm::vec3& foot = rig.position(jointOf(roles, r[2]));
-  return glm::distance(upper, lower) + glm::distance(lower, foot);
+  float length = 0.0F;
+  int previous = jointOf(roles, r[0]);
+  for (size_t i = 1; i < r.size(); ++i) {
+    if (const int joint = jointOf(roles, r[i]); joint >= 0) {
+      length += glm::distance(rig.position(previous), rig.position(joint));
+      previous = joint;
+    }
+  }
+  return length;
 }
 
 std::string quoted(const RigView& rig, int joint) {
@@ -89,20 +101,21 @@ std::optional<BodyAxes> bodyAxes(const RigView& rig, const RoleAssignments& role
       }
     }
   }
+  // Knees point forward: each knee's offset from its hip-ankle line, relative to the leg length
+  // (a knee bent by a tenth of the leg counts as much as a foot).
   glm::vec3 fromKnees{0.0F};
   for (const Limb leg : {Limb::leftLeg, Limb::rightLeg}) {
     const std::array<Role, 4> r = limbRoles(leg);
     if (jointOf(roles, r[0]) >= 0 && jointOf(roles, r[1]) >= 0) {
       const glm::vec3 hipToFoot =
           0.5F * (rig.position(jointOf(roles, r[0])) + rig.position(jointOf(roles, r[2])));
-      fromKnees += perpendicular(rig.position(jointOf(roles, r[1])) - hipToFoot, axes.up);
+      const glm::vec3 bend = perpendicular(rig.position(jointOf(roles, r[1])) - hipToFoot, axes.up);
+      fromKnees += 10.0F * bend / std::max(legLength(rig, roles, leg), eps);
     }
   }
-  // Two feet that agree give a sum of length near 2; opposite feet cancel.
-  if (glm::length(fromFeet) > 0.5F) {
-    axes.forward = glm::normalize(fromFeet);
-  } else if (glm::length(fromKnees) > 0.01F * bodyLength) {
-    axes.forward = glm::normalize(fromKnees);
+  const glm::vec3 cues = fromFeet + fromKnees;
+  if (glm::length(cues) > 0.1F) {
+    axes.forward = glm::normalize(cues);
   } else {
     axes.forward_guessed = true;
     glm::vec3 guess = perpendicular(glm::vec3{0.0F, 0.0F, 1.0F}, axes.up);
@@ -117,7 +130,8 @@ std::optional<BodyAxes> bodyAxes(const RigView& rig, const RoleAssignments& role
 
 std::optional<std::string> humanoidShapeProblem(const RigView& rig, const RoleAssignments& roles) {
   const auto pos = [&](Role role) { return rig.position(jointOf(roles, role)); };
-  const glm::vec3 feet = 0.5F * (pos(Role::leftFoot) + pos(Role::rightFoot));
+  const glm::vec3 feet = 0.5F * (rig.position(soleOf(roles, Limb::leftLeg)) +
+                                 rig.position(soleOf(roles, Limb::rightLeg)));
   const glm::vec3 hipJoints = 0.5F * (pos(Role::leftUpperLeg) + pos(Role::rightUpperLeg));
   const glm::vec3 legs = hipJoints - feet;
   const glm::vec3 spine = pos(Role::head) - pos(Role::hips);

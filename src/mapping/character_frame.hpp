@@ -5,9 +5,9 @@
 // Space: model space of the RigView's pose. Axes are unit vectors, right-handed and
 // orthonormal with right = cross(forward, up) (a glTF character facing +Z has its right at -X).
 // - up: from the midpoint of the feet to the head;
-// - forward: the feet's direction towards the toes (or the feet's end sites), perpendicular to
-//   up; when the feet say nothing, the knees' bend (knees point forward); as a last resort +Z
-//   made perpendicular to up (BodyAxes::forward_guessed).
+// - forward: the feet's direction towards the toes (or the feet's end sites) plus the knees'
+//   bend (knees point forward), perpendicular to up; when neither says anything, +Z made
+//   perpendicular to up (BodyAxes::forward_guessed).
 // Both use left and right alike, so the sides a mapper chose can be judged against them.
 // Height: top of the head's subtree (its end site when there is one) to the lowest point of the
 // feet and toes' subtrees, along up, in model units (metres).
@@ -31,8 +31,9 @@ struct BodyAxes {
 [[nodiscard]] std::optional<BodyAxes> bodyAxes(const RigView& rig, const RoleAssignments& roles);
 
 // Why this pose is not a standing humanoid, or nothing when it is: the spine (hips -> head)
-// must lie within 60 degrees of the legs' direction (feet -> upper legs), and the hands must
-// not be down at the feet (a quadruped's "arms" reach the ground). Needs every required role.
+// must lie within 60 degrees of the legs' direction (soles -> upper legs, the sole being the
+// toes or else the foot), and a hand must rise above the soles by 15% of the leg length (a
+// quadruped's "arms" reach the ground). Needs every required role.
 [[nodiscard]] std::optional<std::string> humanoidShapeProblem(const RigView& rig,
                                                               const RoleAssignments& roles);
 

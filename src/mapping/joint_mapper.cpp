@@ -27,7 +27,7 @@ std::string quoted(const Skeleton& skeleton, int joint) {
 }
 
 std::string overridesWhere(const MappingOverrides& overrides, Role role) {
-  const std::string key = "/" + std::string(roleName(role));
+  const std::string key = overrides.pointer + "/" + std::string(roleName(role));
   return overrides.origin.empty() ? key : overrides.origin + ": " + key;
 }
 
@@ -76,27 +76,28 @@ RoleAssignments merge(const RoleAssignments& user, const RoleAssignments& named,
   for (const Limb limb : kLimbs) {
     const std::array<Role, 4> limbSet = limbRoles(limb);
     const bool namesComplete = limbComplete(named, limb);
-    fillEmpty(roles, namesComplete || !limbComplete(structural, limb) ? named : structural, limbSet);
+    fillEmpty(roles, namesComplete || !limbComplete(structural, limb) ? named : structural,
+              limbSet);
   }
   return roles;
 }
 
-// "left" limbs that lie on the character's right, and the reverse.
+// A left limb that lies to the right of its right twin: names and geometry disagree.
 void checkSides(const RigView& rig, const RoleAssignments& roles, const BodyAxes& axes,
                 std::vector<std::string>& warnings) {
-  const int hips = jointOf(roles, Role::hips);
-  for (const Role role :
-       {Role::leftUpperArm, Role::rightUpperArm, Role::leftUpperLeg, Role::rightUpperLeg}) {
-    const RoleAssignment& a = roles[static_cast<int>(role)];
-    if (a.joint < 0 || a.source == MatchSource::structure || hips < 0) {
+  for (const auto& [left, right] : {std::pair{Role::leftUpperArm, Role::rightUpperArm},
+                                    std::pair{Role::leftUpperLeg, Role::rightUpperLeg}}) {
+    const RoleAssignment& l = roles[static_cast<int>(left)];
+    const RoleAssignment& r = roles[static_cast<int>(right)];
+    if (l.joint < 0 || r.joint < 0 ||
+        (l.source == MatchSource::structure && r.source == MatchSource::structure)) {
       continue;
     }
-    const float along = glm::dot(rig.position(a.joint) - rig.position(hips), axes.right);
-    const bool namedLeft = roleInfo(role).side == Side::left;
-    if ((namedLeft && along > 0.0F) || (!namedLeft && along < 0.0F)) {
-      warnings.push_back(std::string(roleName(role)) + " is " + quoted(rig.skeleton(), a.joint) +
-                         ", which lies on the character's " + (namedLeft ? "right" : "left") +
-                         " side (the rig may be mirrored; check it or supply --map FILE.json)");
+    if (glm::dot(rig.position(l.joint) - rig.position(r.joint), axes.right) > 0.0F) {
+      warnings.push_back(std::string(roleName(left)) + " " + quoted(rig.skeleton(), l.joint) +
+                         " lies to the character's right of " + std::string(roleName(right)) + " " +
+                         quoted(rig.skeleton(), r.joint) +
+                         " (the rig may be mirrored; check it or supply --map FILE.json)");
     }
   }
 }
@@ -179,13 +180,11 @@ Result<HumanoidMapping> mapHumanoid(const Clip& clip, const MappingOverrides& ov
   const std::optional<BodyAxes> axes = useRest ? restAxes : bodyAxes(first, roles);
   if (axes) {
     mapping.frame = measureFrame(pose, roles, *axes);
+    checkSides(pose, roles, *axes, mapping.warnings);
     if (axes->forward_guessed) {
       mapping.warnings.emplace_back(
           "the feet and knees do not show which way the character faces; assumed +Z");
     }
-  }
-  if (const std::optional<BodyAxes> firstAxes = bodyAxes(first, roles)) {
-    checkSides(first, roles, *firstAxes, mapping.warnings);
   }
   checkAgreement(first, roles, structural.roles, mapping.warnings);
   return mapping;

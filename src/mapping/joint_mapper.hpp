@@ -33,6 +33,7 @@ namespace emotionize {
 struct MappingOverrides {
   std::map<Role, std::string> joints; // role -> joint name, from --map or the character file
   std::string origin;                 // where they came from ("rig.map.json"), for error locations
+  std::string pointer; // JSON path of the mapping object in that file ("/mapping"), or ""
 };
 
 [[nodiscard]] Result<HumanoidMapping> mapHumanoid(const Clip& clip,

@@ -334,8 +334,8 @@ TEST(JointMapper, MirroredRigWarnsThatLeftLiesOnTheRight) {
   EXPECT_EQ(jointName(clip, *mapping, Role::leftUpperArm), "LeftArm");
   ASSERT_FALSE(mapping->warnings.empty());
   EXPECT_EQ(mapping->warnings.front(),
-            "leftUpperArm is 'LeftArm', which lies on the character's right side (the rig may "
-            "be mirrored; check it or supply --map FILE.json)");
+            "leftUpperArm 'LeftArm' lies to the character's right of rightUpperArm 'RightArm' "
+            "(the rig may be mirrored; check it or supply --map FILE.json)");
 }
 
 TEST(JointMapper, OverridesWinAndAreMarkedUser) {
@@ -418,7 +418,7 @@ TEST(JointMapper, QuadrupedWithHumanoidNamesIsRefused) {
   const Result<HumanoidMapping> mapping = mapHumanoid(quadruped(), {});
   ASSERT_FALSE(mapping.ok());
   EXPECT_EQ(mapping.error().message(),
-            "dog: not a humanoid rig: the spine ('Hips' to 'Head') is 78 degrees from the "
+            "dog: not a humanoid rig: the spine ('Hips' to 'Head') is 84 degrees from the "
             "legs' direction, a standing humanoid's is under 60, and both 'hands' ('LeftHand', "
             "'RightHand') are down at the feet like the paws of a four-legged animal; if it is "
             "one, supply a mapping with --map FILE.json or a character file (role -> joint "
