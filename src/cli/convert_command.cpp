@@ -1,23 +1,123 @@
-// emotionize INPUT... : the main command. This first version only registers the command so the
-// executable links; the batch (pipeline/convert.hpp) is wired in once the modifier chain lands.
+// emotionize INPUT... : the main command. Registers its options on the top-level app and, once
+// parsing succeeded, sets up logging and interrupt handling, runs the batch and returns the
+// exit code (cli/exit_code.hpp): 1 usage or configuration error before any work, 3 when any
+// output could not be written, else 2 when any input failed, 0 when everything succeeded.
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/logging.hpp"
+#include "emotion/library.hpp"
+#include "pipeline/convert.hpp"
+#include "pipeline/interrupt.hpp"
 
 namespace emotionize {
+namespace {
+
+struct ConvertCommandState {
+  ConvertOptions options;
+  bool list_emotions = false;
+  bool quiet = false;
+  bool verbose = false;
+  std::string log_format = "text";
+};
+
+int listEmotions() {
+  for (const ShippedEmotion& emotion : listShippedEmotions()) {
+    std::cout << emotion.name << "\t" << emotion.description << "\n";
+  }
+  return kExitSuccess;
+}
+
+int exitCodeFor(const ConvertOutcome& outcome) {
+  if (outcome.usage_error) {
+    return kExitUsage;
+  }
+  if (outcome.summary.output_failed > 0) {
+    return kExitOutputFailed;
+  }
+  if (outcome.summary.input_failed > 0) {
+    return kExitInputFailed;
+  }
+  return kExitSuccess;
+}
+
+} // namespace
 
 CommandAction addConvertCommand(CLI::App& app) {
-  auto inputs = std::make_shared<std::vector<std::string>>();
-  app.add_option("inputs", *inputs, "BVH/glTF/GLB files, directories, @list.txt or -");
-  return [inputs]() {
-    if (inputs->empty()) {
-      spdlog::error("no input files");
-      return static_cast<int>(kExitUsage);
+  auto state = std::make_shared<ConvertCommandState>();
+  ConvertOptions& o = state->options;
+  app.add_option("inputs", o.inputs,
+                 "BVH/glTF/GLB files, directories (searched recursively), @list.txt, or - to "
+                 "read the list from standard input");
+  app.add_option("-e,--emotion", o.emotions,
+                 "emotions to apply: shipped names or profile paths, comma-separated "
+                 "(default: every shipped emotion except neutral)")
+      ->delimiter(',');
+  app.add_flag("--list-emotions", state->list_emotions, "list the shipped emotions and exit");
+  app.add_option("--intensity", o.intensity,
+                 "scale every parameter from the identity: 0 = unchanged, 1 = as in the "
+                 "profile, 2 = exaggerated")
+      ->default_val(1.0);
+  auto* only = app.add_option("--only", o.only, "run only these modifiers (speed,range,posture)")
+                   ->delimiter(',');
+  app.add_option("--skip", o.skip, "leave out these modifiers (speed,range,posture)")
+      ->delimiter(',')
+      ->excludes(only);
+  app.add_option("-o,--out-dir", o.out_dir,
+                 "folder for the outputs, created if missing (default: next to each input)");
+  app.add_option("--name-pattern", o.name_pattern,
+                 "output file name; placeholders {stem} {emotion} {ext} (the report is "
+                 "{stem}.report.json)")
+      ->default_val(o.name_pattern);
+  app.add_option("--format", o.format, "glb or gltf (default: same as the input; BVH -> glb)");
+  app.add_flag("!--no-mesh", o.body_mesh, "BVH input: do not add the procedural body mesh");
+  app.add_option("--bvh-scale", o.bvh_scale,
+                 "BVH units to metres (0.01 for centimetres; default: detected)");
+  app.add_option("--map", o.map_file, "joint mapping file (JSON, role -> joint name)");
+  app.add_option("--character", o.character_file,
+                 "character file: mapping and per-animation settings (JSON)");
+  app.add_flag("!--no-constraints", o.constraints,
+               "do not keep planted feet and effector targets in place");
+  app.add_option("-j,--jobs", o.jobs, "files processed in parallel (default: number of cores)");
+  app.add_option("--shard", o.shard,
+                 "process only slice K of N of the sorted input list (for job arrays)");
+  app.add_flag("-n,--dry-run", o.dry_run, "do all the work except writing files");
+  auto* quiet = app.add_flag("-q,--quiet", state->quiet, "errors only");
+  app.add_flag("-v,--verbose", state->verbose, "more detail")->excludes(quiet);
+  app.add_option("--log-format", state->log_format, "text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->default_val("text");
+
+  return [state]() {
+    const Verbosity verbosity = state->quiet     ? Verbosity::quiet
+                                : state->verbose ? Verbosity::verbose
+                                                 : Verbosity::normal;
+    const LogFormat format = parseLogFormat(state->log_format).value_or(LogFormat::text);
+    setupLogging(format, verbosity);
+    if (state->list_emotions) {
+      return listEmotions();
     }
-    spdlog::error("conversion is not available in this build yet");
-    return static_cast<int>(kExitInputFailed);
+    installInterruptHandling();
+    ProgressStyle progress = ProgressStyle::lines;
+    if (verbosity == Verbosity::quiet) {
+      progress = ProgressStyle::silent;
+    } else if (format == LogFormat::text && verbosity == Verbosity::normal &&
+               ::isatty(STDERR_FILENO) != 0) {
+      progress = ProgressStyle::live;
+    }
+    const ConvertOutcome outcome = runConvert(state->options, std::cin, progress);
+    if (outcome.usage_error) {
+      spdlog::error("{}", outcome.usage_error->message());
+    }
+    return exitCodeFor(outcome);
   };
 }
 
