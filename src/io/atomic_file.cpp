@@ -63,9 +63,6 @@ Status writeAll(int fd, std::span<const unsigned char> bytes, const fs::path& pa
     }
     written += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0) {
-    return systemError(path, "cannot flush to disk", errno);
-  }
   return {};
 }
 
