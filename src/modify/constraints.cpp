@@ -1,0 +1,192 @@
+#include "modify/constraints.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "core/pose.hpp"
+#include "modify/effector_targets.hpp"
+#include "modify/foot_drift.hpp"
+#include "modify/foot_lock.hpp"
+#include "modify/warped_source.hpp"
+
+namespace emotionize {
+namespace {
+
+double roundTo(double value, double step) {
+  return std::round(value / step) * step;
+}
+
+const char* sideName(Side side) {
+  switch (side) {
+  case Side::left: return "left";
+  case Side::right: return "right";
+  case Side::center: break;
+  }
+  return "center";
+}
+
+// Why the pass cannot use this warp, or nothing. An unusable warp of the right length for an
+// unwarped clip is replaced by the identity.
+std::optional<std::string> checkWarp(const Clip& output, const Clip& source, TimeWarp& warp) {
+  if (warp.outputFrameCount() != output.frameCount()) {
+    if (output.frameCount() != source.frameCount()) {
+      return "the time warp has " + std::to_string(warp.outputFrameCount()) +
+             " frames but the output clip " + std::to_string(output.frameCount());
+    }
+    warp.output_fps = output.fps;
+    warp.source_frame.resize(static_cast<size_t>(output.frameCount()));
+    for (int k = 0; k < output.frameCount(); ++k) {
+      warp.source_frame[k] = k;
+    }
+  }
+  const double last = source.frameCount() - 1;
+  for (size_t k = 0; k < warp.source_frame.size(); ++k) {
+    const double f = warp.source_frame[k];
+    if (!(f >= -1e-6 && f <= last + 1e-6) || (k > 0 && f < warp.source_frame[k - 1])) {
+      return "time warp frame " + std::to_string(k) + " shows source frame " + std::to_string(f) +
+             ": expected a non-decreasing source frame in 0.." + std::to_string(last);
+    }
+  }
+  return std::nullopt;
+}
+
+// Horizontal path length of a joint over a whole clip, metres.
+double horizontalPath(const Clip& clip, int joint, const glm::vec3& up) {
+  const std::vector<glm::vec3> track = jointTrack(clip, joint, 0, clip.frameCount() - 1);
+  double length = 0.0;
+  for (size_t k = 1; k < track.size(); ++k) {
+    const glm::vec3 step = track[k] - track[k - 1];
+    length += glm::length(step - glm::dot(step, up) * up);
+  }
+  return length;
+}
+
+struct ContactSummary {
+  nlohmann::ordered_json entry;
+  std::array<double, 3> drift_m{}; // source, before, after
+};
+
+ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg,
+                                const Clip& before, const Clip& after, const WarpedSource& warped,
+                                const HumanoidMapping& mapping, int blendFrames) {
+  ContactSummary summary;
+  std::array<double, 3>& drifts = summary.drift_m;
+  const glm::vec3 up = verticalAxis(mapping.frame.up);
+  const int foot = leg.chain.end;
+  const OutputInterval& out = locked.output;
+  // The source as the output shows it (same instants), so a faster variant that skips the
+  // last half frame of a contact is compared like for like.
+  std::vector<glm::vec3> sourceTrack;
+  for (int k = out.first; k <= out.last; ++k) {
+    sourceTrack.push_back(warped.model[k][foot].translation);
+  }
+  drifts[0] = horizontalDrift(sourceTrack, up);
+  drifts[1] = horizontalDrift(jointTrack(before, foot, out.first, out.last), up);
+  const std::vector<glm::vec3> held = jointTrack(after, foot, out.first, out.last);
+  drifts[2] = horizontalDrift(held, up);
+
+  float targetError = 0.0F;
+  for (int k = out.first; k <= out.last; ++k) {
+    targetError =
+        std::max(targetError, glm::length(held[k - out.first] - warped.model[k][foot].translation));
+  }
+  float correction = 0.0F;
+  float pelvisDrop = 0.0F;
+  const int hips = mapping.joint(Role::hips);
+  for (int k = std::max(0, out.first - blendFrames);
+       k <= std::min(after.frameCount() - 1, out.last + blendFrames); ++k) {
+    for (const int joint : {leg.chain.upper, leg.chain.lower}) {
+      correction = std::max(correction, angleBetween(before.local(k, joint).rotation,
+                                                     after.local(k, joint).rotation));
+    }
+    if (hips >= 0 && k >= out.first && k <= out.last) {
+      const float drop = glm::dot(
+          modelPose(before, k)[hips].translation - modelPose(after, k)[hips].translation, up);
+      pelvisDrop = std::max(pelvisDrop, drop);
+    }
+  }
+
+  nlohmann::ordered_json& entry = summary.entry;
+  entry["side"] = sideName(leg.side);
+  entry["source_frames"] = {locked.contact.start_frame, locked.contact.end_frame};
+  entry["output_frames"] = {out.first, out.last};
+  entry["drift_cm"] = {{"source", roundTo(100.0 * drifts[0], 0.001)},
+                       {"before", roundTo(100.0 * drifts[1], 0.001)},
+                       {"after", roundTo(100.0 * drifts[2], 0.001)}};
+  entry["max_target_error_mm"] = roundTo(1000.0 * targetError, 0.001);
+  entry["max_correction_deg"] = roundTo(glm::degrees(correction), 0.001);
+  entry["pelvis_lowered_cm"] = roundTo(100.0 * pelvisDrop, 0.001);
+  return summary;
+}
+
+} // namespace
+
+ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWarp& warp,
+                                  const HumanoidMapping& mapping, const Segmentation& segmentation,
+                                  const std::vector<EffectorTarget>& targets) {
+  ConstraintResult result;
+  nlohmann::ordered_json& report = result.report;
+  report["enabled"] = true;
+  TimeWarp usedWarp = warp;
+  std::optional<std::string> problem;
+  if (output.skeleton.names != source.skeleton.names ||
+      output.skeleton.parents != source.skeleton.parents) {
+    problem = "the output clip's skeleton differs from the source's";
+  } else if (source.frameCount() == 0 || output.frameCount() == 0) {
+    problem = "the clip has no frames";
+  } else {
+    problem = checkWarp(output, source, usedWarp);
+  }
+  if (problem) {
+    report["skipped"] = *problem;
+    return result;
+  }
+
+  const Clip before = output;
+  const int blendFrames =
+      std::max(1, static_cast<int>(std::lround(kConstraintBlendSeconds * output.fps)));
+  const WarpedSource warped = sampleWarpedSource(source, usedWarp);
+  const std::vector<LegChain> legs = legChains(mapping, output.skeleton);
+  const std::vector<LockedContact> locked =
+      lockFeet(output, source, usedWarp, warped, mapping, legs, segmentation, blendFrames);
+  report["blend_frames"] = blendFrames;
+  report["effector_targets"] =
+      holdEffectorTargets(output, source, usedWarp, warped, mapping, targets, blendFrames);
+
+  nlohmann::ordered_json contacts = nlohmann::ordered_json::array();
+  std::array<double, 3> sums{};
+  size_t held = 0;
+  for (const LockedContact& contact : locked) {
+    if (contact.leg < 0) {
+      contacts.push_back(nlohmann::ordered_json{
+          {"side", sideName(contact.contact.side)},
+          {"source_frames", {contact.contact.start_frame, contact.contact.end_frame}},
+          {"not_held", contact.not_held}});
+      continue;
+    }
+    ++held;
+    ContactSummary summary =
+        summarizeContact(contact, legs[contact.leg], before, output, warped, mapping, blendFrames);
+    for (size_t i = 0; i < sums.size(); ++i) {
+      sums[i] += summary.drift_m[i];
+    }
+    contacts.push_back(std::move(summary.entry));
+  }
+  const double count = std::max<double>(1.0, static_cast<double>(held));
+  report["contact_count"] = held;
+  report["mean_drift_cm"] = {{"source", roundTo(100.0 * sums[0] / count, 0.001)},
+                             {"before", roundTo(100.0 * sums[1] / count, 0.001)},
+                             {"after", roundTo(100.0 * sums[2] / count, 0.001)}};
+  const int hips = mapping.joint(Role::hips);
+  if (hips >= 0 && hips < output.jointCount()) {
+    report["hips_path_m"] = {
+        {"source", roundTo(horizontalPath(source, hips, verticalAxis(mapping.frame.up)), 0.0001)},
+        {"output", roundTo(horizontalPath(output, hips, verticalAxis(mapping.frame.up)), 0.0001)}};
+  }
+  report["contacts"] = std::move(contacts);
+  return result;
+}
+
+} // namespace emotionize

@@ -1,0 +1,32 @@
+#pragma once
+// Effector targets from the character file (a hand at the moment it grabs, a foot on a step):
+// at the output frame closest to the target's source time, the effector is put back at the
+// source's model-space position (two-bone IK on its arm or leg chain, elbow or knee kept in
+// its bending plane) and/or orientation; the hold fades in and out over `blend_frames` output
+// frames on each side, following the time-warped source there.
+//
+// Times are on the source clip's time axis (Clip::timeOf: start_time_s + frame / fps).
+// Effectors with a two-bone chain: leftHand, rightHand (upper arm, forearm, hand) and leftFoot,
+// rightFoot (thigh, shin, foot). Targets on other roles, on unmapped chains or outside the
+// clip are reported as skipped, with the reason.
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/clip.hpp"
+#include "mapping/character_file.hpp"
+#include "mapping/humanoid_mapping.hpp"
+#include "modify/time_warp.hpp"
+#include "modify/warped_source.hpp"
+
+namespace emotionize {
+
+// Changes `output` in place; returns one report entry per target, in order.
+nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, const TimeWarp& warp,
+                                           const WarpedSource& warped,
+                                           const HumanoidMapping& mapping,
+                                           const std::vector<EffectorTarget>& targets,
+                                           int blend_frames);
+
+} // namespace emotionize
