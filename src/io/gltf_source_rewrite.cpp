@@ -307,6 +307,8 @@ Result<std::vector<tg::Animation>> rewriteSourceDocument(const GltfSource& sourc
     }
     taken[k] = true;
     keepWeightsChannels(replaced[k], model.animations[i]);
+    model.animations[i].extras = replaced[k].extras;
+    model.animations[i].extensions = replaced[k].extensions;
     auto times = retimeWeights(source.model, replaced[k], k, clips[i], model.animations[i]);
     if (!times.ok()) {
       return times.error();

@@ -7,7 +7,8 @@
 //   source animation named clip.name (an unnamed source animation k is matched by the reader's
 //   name "animation<k>"), since a Clip carries no weights; when the clip no longer spans the
 //   source animation's keys (a time warp), their key times are stretched linearly onto the
-//   clip's span, so they start and end with it;
+//   clip's span, so they start and end with it; the source animation's extras and extensions
+//   are kept too;
 // - drops the accessors that only the dropped channels used, and the buffer views that only
 //   those accessors used, renumbering every reference (meshes, morph targets, skins, sparse
 //   accessors, images, kept channels). Documents that use extensions holding accessor or buffer

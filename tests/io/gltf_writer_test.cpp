@@ -40,6 +40,10 @@ Clip threeJointClip() {
 
 tinygltf::Model parse(const std::vector<unsigned char>& bytes) {
   tinygltf::TinyGLTF loader;
+  // Test images are not real pictures: leave them undecoded.
+  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                           const unsigned char*, int, void*) { return true; },
+                        nullptr);
   tinygltf::Model model;
   std::string err;
   std::string warn;
@@ -322,6 +326,60 @@ TEST(BodyMesh, TrianglesFaceOutwards) {
     const glm::vec3 radial = centre - glm::vec3(0.0F, centre.y, 0.0F); // bones lie on the y axis
     EXPECT_GT(glm::dot(glm::cross(b - a, c - a), radial), 0.0F) << "triangle " << t / 3;
   }
+}
+
+// A one-node source document with one image, as the reader hands it over.
+GltfSource sourceWithImage(const tinygltf::Image& image) {
+  GltfSource source;
+  source.model.nodes.resize(1);
+  source.model.nodes[0].name = "bone";
+  source.model.scenes.resize(1);
+  source.model.scenes[0].nodes = {0};
+  source.model.images.push_back(image);
+  source.joint_node = {0};
+  source.node_joint = {0};
+  return source;
+}
+
+Clip oneBoneClip() {
+  Clip clip;
+  clip.name = "turn";
+  clip.skeleton.add("bone", -1, Transform{});
+  clip.resizeFrames(2);
+  clip.local(1, 0).rotation = glm::angleAxis(0.5F, glm::vec3(0, 1, 0));
+  return clip;
+}
+
+// The reader keeps an image's encoded bytes (as_is); the writer moves them into a buffer view
+// unchanged, whether they came from a data: URI or a file next to the input.
+TEST(GltfWriter, ImageBytesSurviveInABufferView) {
+  tinygltf::Image image;
+  image.name = "skin";
+  image.uri = "textures/skin.png"; // external: the output may go elsewhere, so it is embedded
+  image.as_is = true;
+  image.image = {0x89, 'P', 'N', 'G', 0, 1, 2, 3, 4};
+  const GltfSource source = sourceWithImage(image);
+  Result<std::vector<unsigned char>> bytes = encodeGltf({oneBoneClip()}, &source, {});
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  const tinygltf::Model model = parse(bytes.value());
+  ASSERT_EQ(model.images.size(), 1U);
+  const tinygltf::Image& written = model.images[0];
+  EXPECT_EQ(written.name, "skin");
+  EXPECT_EQ(written.mimeType, "image/png");
+  EXPECT_TRUE(written.uri.empty());
+  ASSERT_GE(written.bufferView, 0);
+  const tinygltf::BufferView& view = model.bufferViews[written.bufferView];
+  const unsigned char* begin = model.buffers[0].data.data() + view.byteOffset;
+  EXPECT_EQ(std::vector<unsigned char>(begin, begin + view.byteLength), image.image);
+}
+
+TEST(GltfWriter, ImageWithoutBytesOrUriIsAnError) {
+  tinygltf::Image image;
+  image.mimeType = "image/jpeg";
+  const GltfSource source = sourceWithImage(image);
+  Result<std::vector<unsigned char>> bytes = encodeGltf({oneBoneClip()}, &source, {});
+  ASSERT_FALSE(bytes.ok());
+  EXPECT_EQ(bytes.error().where, "images[0]");
 }
 
 class TemporaryFolder : public ::testing::Test {
