@@ -73,8 +73,8 @@ double worstPositionError(const Clip& a, const Clip& b) {
   return worst;
 }
 
-void expectBvhRoundTrip(const std::string& folder) {
-  const std::vector<fs::path> files = test::filesUnder(test::sharedData(folder), {".bvh"});
+void expectBvhRoundTrip(const fs::path& folder) {
+  const std::vector<fs::path> files = test::filesUnder(folder, {".bvh"});
   ASSERT_FALSE(files.empty());
   const ScratchFolder scratch("roundtrip-bvh");
   for (const fs::path& file : files) {
@@ -89,12 +89,16 @@ void expectBvhRoundTrip(const std::string& folder) {
 
 TEST(RoundTrip, BvhFromOtherSourcesKeepsJointWorldPositions) {
   EMOTIONIZE_REQUIRE_SHARED("bvh");
-  expectBvhRoundTrip("bvh");
+  expectBvhRoundTrip(test::sharedData("bvh"));
 }
 
 TEST(RoundTrip, BandaiNamcoBvhKeepsJointWorldPositions) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco");
-  expectBvhRoundTrip("bandai-namco");
+  expectBvhRoundTrip(test::sharedData("bandai-namco"));
+}
+
+TEST(RoundTrip, SampleBvhKeepsJointWorldPositions) {
+  expectBvhRoundTrip(test::sourceDir() / "samples");
 }
 
 // How far apart two models' world transforms may be. glTF stores float32, whose rounding (about
@@ -265,14 +269,11 @@ void expectDocumentSurvives(const GltfSource& in, const GltfSource& out) {
 
 class GltfRoundTrip : public ::testing::TestWithParam<GltfContainer> {};
 
-TEST_P(GltfRoundTrip, KeepsNodeWorldTransformsAndTheDocument) {
-  EMOTIONIZE_REQUIRE_SHARED("gltf");
-  const std::vector<fs::path> files = test::filesUnder(test::sharedData("gltf"), {".gltf", ".glb"});
-  ASSERT_EQ(files.size(), 6U);
+void expectGltfRoundTrip(const std::vector<fs::path>& files, GltfContainer container) {
   const ScratchFolder scratch("roundtrip-gltf");
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
-    const Converted converted = convert(file, scratch.path(), GetParam());
+    const Converted converted = convert(file, scratch.path(), container);
     ASSERT_TRUE(converted.input.gltf && converted.output.gltf);
     expectSameWorldTransforms(converted.input, converted.output);
     expectDocumentSurvives(*converted.input.gltf, *converted.output.gltf);
@@ -319,6 +320,20 @@ TEST(RoundTrip, WeightsChannelsFollowATimeWarpedClip) {
     EXPECT_NEAR(last[i].at("weights"), end, 1e-5F) << faster[i].name;
     EXPECT_NEAR(last[i].at("rotation"), end, 1e-5F) << faster[i].name;
   }
+}
+
+TEST_P(GltfRoundTrip, KeepsNodeWorldTransformsAndTheDocument) {
+  EMOTIONIZE_REQUIRE_SHARED("gltf");
+  const std::vector<fs::path> files = test::filesUnder(test::sharedData("gltf"), {".gltf", ".glb"});
+  ASSERT_EQ(files.size(), 6U);
+  expectGltfRoundTrip(files, GetParam());
+}
+
+TEST_P(GltfRoundTrip, SampleKeepsNodeWorldTransformsAndTheDocument) {
+  const std::vector<fs::path> files =
+      test::filesUnder(test::sourceDir() / "samples", {".gltf", ".glb"});
+  ASSERT_FALSE(files.empty());
+  expectGltfRoundTrip(files, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Containers, GltfRoundTrip,

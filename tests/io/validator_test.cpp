@@ -70,6 +70,24 @@ TEST(Validator, BvhDerivedOutputsAreClean) {
   }
 }
 
+// The samples authored here (samples/, no shared data needed) convert to clean files.
+TEST(Validator, SampleOutputsAreClean) {
+  const std::vector<fs::path> inputs =
+      test::filesUnder(test::sourceDir() / "samples", {".bvh", ".gltf", ".glb"});
+  ASSERT_GE(inputs.size(), 2U) << "samples/ should hold a BVH and a glTF clip";
+  const ScratchFolder glb("validator-samples-glb");
+  const ScratchFolder text("validator-samples-text");
+  std::vector<fs::path> outputs = convertAll(inputs, glb.path(), GltfContainer::glb);
+  const std::vector<fs::path> asText = convertAll(inputs, text.path(), GltfContainer::gltf);
+  outputs.insert(outputs.end(), asText.begin(), asText.end());
+  ASSERT_EQ(outputs.size(), 2 * inputs.size());
+  for (const ValidatorReport& report : test::validateGltfFiles(outputs)) {
+    ASSERT_TRUE(report.failure.empty()) << report.failure;
+    EXPECT_EQ(report.errors, 0) << report.summary();
+    EXPECT_EQ(report.warnings, 0) << report.summary();
+  }
+}
+
 // Edge cases no shared file has: a single frame, a clip that never moves, several clips, the
 // skeleton alone, and a source node with a `matrix` that gets animated.
 TEST(Validator, SyntheticEdgeCasesAreClean) {
