@@ -11,7 +11,7 @@
 #include "emotion/profile.hpp"
 #include "io/gltf_writer.hpp"
 #include "io/motion_reader.hpp"
-#include "mapping/joint_mapper.hpp"
+#include "mapping/character_file.hpp"
 #include "modify/chain.hpp"
 
 namespace emotionize {
@@ -23,7 +23,8 @@ struct EmotionChoice {
 
 struct ConvertPlan {
   ReadOptions read;
-  MappingOverrides mapping; // from --map, else the character file
+  MappingOverrides mapping;                            // from --map, else the character file
+  std::map<std::string, AnimationSettings> animations; // character file: by name, "*" = all
   std::vector<EmotionChoice> emotions;
   ChainOptions chain;
   std::optional<GltfContainer> container; // unset = same as the input (BVH -> glb)

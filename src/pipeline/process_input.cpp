@@ -8,7 +8,10 @@
 
 #include "io/atomic_file.hpp"
 #include "io/gltf_source.hpp"
+#include "mapping/mapping_json.hpp"
+#include "modify/constraints.hpp"
 #include "pipeline/interrupt.hpp"
+#include "pipeline/report.hpp"
 #include "segment/segmenter.hpp"
 
 namespace emotionize {
@@ -21,10 +24,19 @@ struct AnimationWork {
   const Clip* clip = nullptr;
   HumanoidMapping mapping;
   Segmentation segmentation;
+  const AnimationSettings* settings = nullptr; // from the character file, may be null
 };
 
 FileOutcome inputFailed(std::string reason) {
   return {FileOutcome::Kind::input_failed, std::move(reason), {}};
+}
+
+const AnimationSettings* settingsFor(const std::string& clipName, const ConvertPlan& plan) {
+  auto it = plan.animations.find(clipName);
+  if (it == plan.animations.end()) {
+    it = plan.animations.find("*");
+  }
+  return it == plan.animations.end() ? nullptr : &it->second;
 }
 
 Status writeOutput(const fs::path& path, std::span<const unsigned char> bytes) {
@@ -46,21 +58,43 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
   }
   AnimationWork work;
   work.clip = &clip;
-  work.segmentation = segmentClip(clip, *mapping, SegmentOptions{});
+  work.settings = settingsFor(clip.name, plan);
+  SegmentOptions segmentOptions;
+  if (work.settings != nullptr) {
+    segmentOptions.main_effector = work.settings->main_effector;
+    segmentOptions.boundaries_s = work.settings->period_boundaries_s;
+  }
+  work.segmentation = segmentClip(clip, *mapping, segmentOptions);
   work.mapping = std::move(mapping.value());
   return work;
 }
 
-// The variant of every animation for one emotion.
+// The variant of every animation for one emotion; its report section goes into `sections`.
 Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
-                                     const EmotionChoice& emotion, const ConvertPlan& plan) {
+                                     const EmotionChoice& emotion, const fs::path& output,
+                                     const ConvertPlan& plan,
+                                     std::vector<ReportAnimation>& sections) {
   std::vector<Clip> clips;
-  for (const AnimationWork& animation : work) {
-    Result<EmotionResult> result = applyEmotion(
-        *animation.clip, animation.mapping, animation.segmentation, emotion.profile, plan.chain);
+  for (std::size_t a = 0; a < work.size(); ++a) {
+    Result<EmotionResult> result = applyEmotion(*work[a].clip, work[a].mapping,
+                                                work[a].segmentation, emotion.profile, plan.chain);
     if (!result) {
       return Error{result.error().where, "emotion '" + emotion.name + "': " + result.error().what};
     }
+    nlohmann::ordered_json section;
+    section["output"] = output.string();
+    for (const auto& [key, value] : result->report.items()) {
+      section[key] = value;
+    }
+    if (plan.constraints) {
+      static const std::vector<EffectorTarget> kNoTargets;
+      const auto& targets =
+          work[a].settings != nullptr ? work[a].settings->effector_targets : kNoTargets;
+      section["constraints"] = applyConstraints(result->clip, *work[a].clip, result->warp,
+                                                work[a].mapping, work[a].segmentation, targets)
+                                   .report;
+    }
+    sections[a].emotions[emotion.name] = std::move(section);
     clips.push_back(std::move(result->clip));
   }
   return clips;
@@ -89,13 +123,18 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
     }
     work.push_back(std::move(prepared.value()));
   }
+  std::vector<ReportAnimation> sections;
+  for (const AnimationWork& animation : work) {
+    sections.push_back({animation.clip, &animation.segmentation});
+  }
 
   // Everything is computed and encoded before the first write, so a failing emotion or clip
   // leaves no partial set of outputs behind.
   const GltfWriteOptions writeOptions{containerFor(input, plan), plan.body_mesh};
   std::vector<std::vector<unsigned char>> encoded;
-  for (const EmotionChoice& emotion : plan.emotions) {
-    Result<std::vector<Clip>> clips = applyToAll(work, emotion, plan);
+  for (std::size_t e = 0; e < plan.emotions.size(); ++e) {
+    Result<std::vector<Clip>> clips =
+        applyToAll(work, plan.emotions[e], outputs.variants[e], plan, sections);
     if (!clips) {
       return inputFailed(clips.error().message());
     }
@@ -106,19 +145,26 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
     }
     encoded.push_back(std::move(bytes.value()));
   }
+  const std::string report = formatReport(buildReport(
+      input, mappingToJson(work.front().mapping, work.front().clip->skeleton), sections));
 
   FileOutcome outcome;
   if (plan.dry_run) {
     outcome.written = outputs.variants;
+    outcome.written.push_back(outputs.report);
     return outcome;
   }
-  for (std::size_t e = 0; e < encoded.size(); ++e) {
-    if (Status written = writeOutput(outputs.variants[e], encoded[e]); !written) {
+  const auto* reportBytes = reinterpret_cast<const unsigned char*>(report.data());
+  encoded.emplace_back(reportBytes, reportBytes + report.size());
+  std::vector<fs::path> targets = outputs.variants;
+  targets.push_back(outputs.report);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (Status written = writeOutput(targets[i], encoded[i]); !written) {
       outcome.kind = FileOutcome::Kind::output_failed;
       outcome.reason = written.error().message();
       return outcome;
     }
-    outcome.written.push_back(outputs.variants[e]);
+    outcome.written.push_back(targets[i]);
   }
   return outcome;
 }
