@@ -1,23 +1,153 @@
 // emotionize segment INPUT: finds the periods and foot contacts of every animation of INPUT,
-// prints them as a table and writes the segmentation report (docs/report.md).
+// prints them as a table and writes the report (docs/report.md), by default as
+// <stem>.report.json next to the input.
 
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
+#include "io/atomic_file.hpp"
+#include "io/motion_reader.hpp"
+#include "mapping/character_file.hpp"
+#include "mapping/joint_mapper.hpp"
+#include "mapping/mapping_json.hpp"
+#include "pipeline/report.hpp"
+#include "segment/segment_settings.hpp"
+#include "segment/segmentation_json.hpp"
 
 namespace emotionize {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct SegmentCommandOptions {
-  std::filesystem::path input;
-  std::filesystem::path report;
-  std::filesystem::path map_file;
-  std::filesystem::path character_file;
+  fs::path input;
+  fs::path report;
+  fs::path map_file;
+  fs::path character_file;
 };
+
+struct Segmented {
+  const Clip* clip;
+  HumanoidMapping mapping;
+  Segmentation segmentation;
+};
+
+void printTable(const Segmented& s) {
+  const Clip& clip = *s.clip;
+  const Segmentation& seg = s.segmentation;
+  const int joint = seg.main_effector_joint;
+  std::printf("animation '%s': %d frames at %g fps (%.3f s), main effector %s (%s)\n",
+              clip.name.c_str(), clip.frameCount(), clip.fps, clip.duration(),
+              std::string(roleName(seg.main_effector)).c_str(),
+              joint >= 0 ? clip.skeleton.names[joint].c_str() : "unmapped");
+  std::printf("  %-6s %-11s %-17s %-9s %9s %8s\n", "period", "frames", "time (s)", "category",
+              "peak m/s", "path m");
+  int index = 1;
+  for (const Period& p : seg.periods) {
+    const std::string frames = std::to_string(p.start_frame) + "-" + std::to_string(p.end_frame);
+    char times[64];
+    std::snprintf(times, sizeof times, "%.3f-%.3f", clip.timeOf(p.start_frame),
+                  clip.timeOf(p.end_frame));
+    std::printf("  %-6d %-11s %-17s %-9s %9.2f %8.2f\n", index++, frames.c_str(), times,
+                std::string(periodCategoryName(p.category)).c_str(),
+                static_cast<double>(p.peak_speed_mps), static_cast<double>(p.path_length_m));
+  }
+  if (seg.contacts.empty()) {
+    std::printf("  no foot contacts\n");
+    return;
+  }
+  std::printf("  %-7s %-5s %-11s %s\n", "contact", "side", "frames", "time (s)");
+  index = 1;
+  for (const FootContact& c : seg.contacts) {
+    const std::string frames = std::to_string(c.start_frame) + "-" + std::to_string(c.end_frame);
+    std::printf("  %-7d %-5s %-11s %.3f-%.3f\n", index++, std::string(sideName(c.side)).c_str(),
+                frames.c_str(), clip.timeOf(c.start_frame), clip.timeOf(c.end_frame));
+  }
+}
+
+fs::path defaultReportPath(const fs::path& input) {
+  return input.parent_path() / (input.stem().string() + ".report.json");
+}
+
+int runSegment(const SegmentCommandOptions& options) {
+  CharacterFile character;
+  if (!options.character_file.empty()) {
+    Result<CharacterFile> read = readCharacterFile(options.character_file);
+    if (!read) {
+      spdlog::error("{}", read.error().message());
+      return kExitUsage;
+    }
+    character = std::move(*read);
+  }
+  MappingOverrides overrides = character.mapping;
+  if (!options.map_file.empty()) {
+    Result<MappingOverrides> read = readMappingFile(options.map_file);
+    if (!read) {
+      spdlog::error("{}", read.error().message());
+      return kExitUsage;
+    }
+    overrides = std::move(*read); // --map wins over the character file's mapping
+  }
+  const fs::path report_path =
+      options.report.empty() ? defaultReportPath(options.input) : options.report;
+  std::error_code ignored;
+  if (fs::exists(report_path) && fs::equivalent(report_path, options.input, ignored)) {
+    spdlog::error("{}: the report would overwrite the input", report_path.string());
+    return kExitUsage;
+  }
+
+  Result<MotionFile> file = readMotionFile(options.input, {});
+  if (!file) {
+    spdlog::error("{}", file.error().message());
+    return kExitInputFailed;
+  }
+  for (const std::string& note : file->notes) {
+    spdlog::info("{}: {}", options.input.string(), note);
+  }
+  if (file->clips.empty()) {
+    spdlog::error("{}: the file has no animation", options.input.string());
+    return kExitInputFailed;
+  }
+  std::vector<Segmented> results;
+  for (const Clip& clip : file->clips) {
+    Result<HumanoidMapping> mapping = mapHumanoid(clip, overrides);
+    if (!mapping) {
+      spdlog::error("{}: {}: {}", options.input.string(), clip.name, mapping.error().message());
+      return kExitInputFailed;
+    }
+    for (const std::string& warning : mapping->warnings) {
+      spdlog::warn("{}: {}: {}", options.input.string(), clip.name, warning);
+    }
+    Segmentation segmentation =
+        segmentClip(clip, *mapping, segmentOptionsFor(character, clip.name));
+    results.push_back({&clip, std::move(mapping.value()), std::move(segmentation)});
+  }
+
+  std::vector<ReportAnimation> animations;
+  for (const Segmented& s : results) {
+    printTable(s);
+    animations.push_back({s.clip, &s.segmentation});
+  }
+  // One mapping section per file: a file's animations share its skeleton, and the first
+  // animation's mapping and character frame stand for them (docs/report.md).
+  const std::string text = formatReport(buildReport(
+      options.input, mappingToJson(results.front().mapping, results.front().clip->skeleton),
+      animations));
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  if (const Status written = writeFileAtomically(report_path, {bytes, text.size()}); !written) {
+    spdlog::error("{}", written.error().message());
+    return kExitOutputFailed;
+  }
+  std::printf("report written to %s\n", report_path.string().c_str());
+  return kExitSuccess;
+}
 
 } // namespace
 
@@ -30,12 +160,8 @@ Subcommand addSegmentCommand(CLI::App& app) {
                   "report path (default: <stem>.report.json next to the input)");
   sub->add_option("--map", options->map_file, "joint mapping (JSON, role -> joint name)");
   sub->add_option("--character", options->character_file,
-                  "character file (mapping and per-animation settings)");
-  return {sub, [options]() {
-            spdlog::error("{}: segmentation is not available in this build yet",
-                          options->input.string());
-            return static_cast<int>(kExitInputFailed);
-          }};
+                  "character file: mapping and per-animation settings (JSON)");
+  return {sub, [options]() { return runSegment(*options); }};
 }
 
 } // namespace emotionize
