@@ -203,6 +203,15 @@ def good_files():
                                                  "target": {"node": arm, "path": "translation"}}]})
     write_json(out / "strided.gltf", doc.gltf())
 
+    # Uniform keys at a non-integer rate: every 0.03333 s (30.003 fps) for 125 keys, which the
+    # snapped 30 fps grid misses by 0.4 ms at the end.
+    doc = Doc()
+    hips = doc.node("hips")
+    keys = [k * 0.03333 for k in range(125)]
+    doc.animation("frame_time", [(hips, "translation", keys,
+                                  [v for k in range(125) for v in (k, 0, 0)], "LINEAR", {})])
+    write_json(out / "non_integer_rate.gltf", doc.gltf())
+
     # Times that start at 1.5 s, and an animation without a name.
     doc = Doc()
     hips = doc.node("hips")

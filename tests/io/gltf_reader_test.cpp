@@ -105,6 +105,17 @@ TEST(GltfReader, KeysOffTheBaseGridUseAFinerGrid) {
   EXPECT_EQ(file.clips[2].frameCount(), 140); // 0 .. 1.1583 s
 }
 
+TEST(GltfReader, UniformKeysAtANonIntegerRateKeepTheirRate) {
+  const MotionFile file = load(testData("gltf/good/non_integer_rate.gltf"));
+  ASSERT_EQ(file.clips.size(), 1U);
+  const Clip& clip = file.clips[0];
+  EXPECT_NEAR(clip.fps, 1.0 / 0.03333, 1e-4); // 30.003, not the snapped 30
+  ASSERT_EQ(clip.frameCount(), 125);
+  // At 30 fps frame 100 would fall 0.33 ms after key 100, at x = 100.01.
+  EXPECT_NEAR(clip.local(100, 0).translation.x, 100.0F, 1e-3F);
+  EXPECT_NE(file.notes[0].find("every key kept exactly"), std::string::npos) << file.notes[0];
+}
+
 TEST(GltfReader, SharedTimesNotStartingAtZeroAreKept) {
   EMOTIONIZE_REQUIRE_SHARED("gltf/RiggedSimple/RiggedSimple.gltf");
   const MotionFile file = load(sharedData("gltf/RiggedSimple/RiggedSimple.gltf"));
