@@ -175,46 +175,44 @@ Status checkClips(const std::vector<Clip>& clips, const GltfSource* source) {
   return {};
 }
 
-// The skin and body mesh for a skeleton-only document. Needs a single root, since a skin's
-// joints must share one.
-void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip>& clips,
-                    bool bodyMesh) {
-  const Skeleton& skeleton = clips[0].skeleton;
-  const int roots =
-      static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
-  if (roots != 1) {
-    return;
+// The part of `body` whose vertices `keep` selects, with indices renumbered and joints mapped
+// through `skinIndex` (skeleton joint -> index in the skin).
+BodyMesh bodyPart(const BodyMesh& body, const std::vector<bool>& keep,
+                  const std::vector<int>& skinIndex) {
+  BodyMesh part;
+  std::vector<std::uint32_t> newIndex(body.positions.size(), 0);
+  for (size_t v = 0; v < body.positions.size(); ++v) {
+    if (keep[body.joints[v]]) {
+      newIndex[v] = static_cast<std::uint32_t>(part.positions.size());
+      part.positions.push_back(body.positions[v]);
+      part.normals.push_back(body.normals[v]);
+      part.joints.push_back(static_cast<std::uint16_t>(skinIndex[body.joints[v]]));
+    }
   }
-  std::vector<Transform> modelRest;
-  localToModel(skeleton, skeleton.rest, modelRest);
-  std::vector<float> inverseBind;
-  inverseBind.reserve(modelRest.size() * 16);
-  for (const Transform& t : modelRest) {
-    glm::mat4 m = glm::inverse(t.matrix());
-    m[0][3] = m[1][3] = m[2][3] = 0.0F; // exactly affine, as the validator demands
-    m[3][3] = 1.0F;
-    const float* p = &m[0][0];
-    inverseBind.insert(inverseBind.end(), p, p + 16);
+  for (const std::uint32_t index : body.indices) {
+    if (keep[body.joints[index]]) { // a capsule's vertices all belong to one joint
+      part.indices.push_back(newIndex[index]);
+    }
   }
-  tg::Skin skin;
-  skin.name = "skeleton";
-  skin.skeleton = 0;
-  for (int joint = 0; joint < skeleton.size(); ++joint) {
-    skin.joints.push_back(joint);
-  }
-  skin.inverseBindMatrices =
-      buffer.addFloats(inverseBind, TINYGLTF_TYPE_MAT4, GltfBuffer::withoutMinMax);
-  model.skins.push_back(std::move(skin));
+  return part;
+}
 
-  if (!bodyMesh || skeleton.size() > 65536) {
-    return;
-  }
-  const BodyMesh body = buildBodyMesh(skeleton, clips);
+void addBodyMesh(tg::Model& model, GltfBuffer& buffer, const BodyMesh& body, int skin,
+                 const std::string& name) {
   if (body.indices.empty()) {
     return;
   }
+  const auto skinJoints = static_cast<int>(model.skins[skin].joints.size());
   tg::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  if (model.materials.empty()) {
+    tg::Material material;
+    material.name = "body";
+    material.pbrMetallicRoughness.baseColorFactor = {0.72, 0.74, 0.78, 1.0};
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    material.pbrMetallicRoughness.roughnessFactor = 0.8;
+    model.materials.push_back(std::move(material));
+  }
   primitive.material = 0;
   primitive.attributes["POSITION"] =
       buffer.addFloats(flatten(body.positions), TINYGLTF_TYPE_VEC3, GltfBuffer::withMinMax,
@@ -222,7 +220,7 @@ void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip
   primitive.attributes["NORMAL"] =
       buffer.addFloats(flatten(body.normals), TINYGLTF_TYPE_VEC3, GltfBuffer::withoutMinMax,
                        TINYGLTF_TARGET_ARRAY_BUFFER);
-  primitive.attributes["JOINTS_0"] = buffer.addJoints(body.joints, skeleton.size());
+  primitive.attributes["JOINTS_0"] = buffer.addJoints(body.joints, skinJoints);
   std::vector<float> weights(body.positions.size() * 4, 0.0F);
   for (size_t v = 0; v < body.positions.size(); ++v) {
     weights[v * 4] = 1.0F; // rigid: the whole weight on the bone's joint
@@ -231,25 +229,66 @@ void addSkinAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip
       weights, TINYGLTF_TYPE_VEC4, GltfBuffer::withoutMinMax, TINYGLTF_TARGET_ARRAY_BUFFER);
   primitive.indices = buffer.addIndices(body.indices);
 
-  tg::Material material;
-  material.name = "body";
-  material.pbrMetallicRoughness.baseColorFactor = {0.72, 0.74, 0.78, 1.0};
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.8;
-  model.materials.push_back(std::move(material));
-
   tg::Mesh mesh;
-  mesh.name = "body";
+  mesh.name = name;
   mesh.primitives.push_back(std::move(primitive));
   model.meshes.push_back(std::move(mesh));
 
   // The skinned node sits at the scene root without a transform: skinning ignores both.
   tg::Node node;
-  node.name = "body";
-  node.mesh = 0;
-  node.skin = 0;
+  node.name = name;
+  node.mesh = static_cast<int>(model.meshes.size()) - 1;
+  node.skin = skin;
   model.scenes[0].nodes.push_back(static_cast<int>(model.nodes.size()));
   model.nodes.push_back(std::move(node));
+}
+
+// One skin per root of the skeleton (a skin's joints must share a root) over that root's
+// joints, and unless !bodyMesh the part of the body those joints carry.
+void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip>& clips,
+                     bool bodyMesh) {
+  const Skeleton& skeleton = clips[0].skeleton;
+  std::vector<Transform> modelRest;
+  localToModel(skeleton, skeleton.rest, modelRest);
+  const BodyMesh body =
+      bodyMesh && skeleton.size() <= 65536 ? buildBodyMesh(skeleton, clips) : BodyMesh{};
+  const int roots =
+      static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
+  std::vector<int> rootOf(skeleton.size(), -1);
+  for (int joint = 0; joint < skeleton.size(); ++joint) {
+    const int parent = skeleton.parents[joint];
+    rootOf[joint] = parent < 0 ? joint : rootOf[parent];
+  }
+  for (int root = 0; root < skeleton.size(); ++root) {
+    if (skeleton.parents[root] >= 0) {
+      continue;
+    }
+    tg::Skin skin;
+    skin.name = roots == 1 ? "skeleton" : skeleton.names[root];
+    skin.skeleton = root;
+    std::vector<bool> inSkin(skeleton.size(), false);
+    std::vector<int> skinIndex(skeleton.size(), -1);
+    std::vector<float> inverseBind;
+    for (int joint = root; joint < skeleton.size(); ++joint) {
+      if (rootOf[joint] != root) {
+        continue;
+      }
+      inSkin[joint] = true;
+      skinIndex[joint] = static_cast<int>(skin.joints.size());
+      skin.joints.push_back(joint);
+      glm::mat4 m = glm::inverse(modelRest[joint].matrix());
+      m[0][3] = m[1][3] = m[2][3] = 0.0F; // exactly affine, as the validator demands
+      m[3][3] = 1.0F;
+      const float* p = &m[0][0];
+      inverseBind.insert(inverseBind.end(), p, p + 16);
+    }
+    skin.inverseBindMatrices =
+        buffer.addFloats(inverseBind, TINYGLTF_TYPE_MAT4, GltfBuffer::withoutMinMax);
+    model.skins.push_back(std::move(skin));
+    addBodyMesh(model, buffer, bodyPart(body, inSkin, skinIndex),
+                static_cast<int>(model.skins.size()) - 1,
+                roots == 1 ? "body" : "body " + skeleton.names[root]);
+  }
 }
 
 // A document for clips without a source: a node per joint, a skin, maybe a body.
@@ -270,7 +309,7 @@ void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool b
       model.nodes[parent].children.push_back(joint);
     }
   }
-  addSkinAndBody(model, buffer, clips, bodyMesh);
+  addSkinsAndBody(model, buffer, clips, bodyMesh);
 }
 
 Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer container) {

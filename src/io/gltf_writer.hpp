@@ -14,9 +14,9 @@
 // Without a source (BVH input): one node per joint (names and rest transforms kept), one skin
 // over all joints with inverse bind matrices of the rest pose (so importers such as Blender's
 // build an armature), and unless !body_mesh a procedural body (io/body_mesh.hpp) on an
-// untransformed root node, so viewers show a figure. A skeleton with several roots gets no skin
-// and no body, since a skin's joints must share a root. All clips must share the first clip's
-// skeleton.
+// untransformed root node, so viewers show a figure. A skeleton with several roots gets a skin
+// (and body mesh) per root, since a skin's joints must share a root. All clips must share the
+// first clip's skeleton.
 //
 // Animation rules: per clip one time accessor (times = clip.timeOf(k), with min/max) shared by
 // its samplers; LINEAR samplers for translation, rotation (unit quaternions, [x, y, z, w]) and

@@ -105,6 +105,28 @@ TEST(GltfWriter, InverseBindMatricesUndoTheRestPose) {
   EXPECT_EQ(ibm[2 * 16 + 15], 1.0F);
 }
 
+TEST(GltfWriter, EachRootGetsItsOwnSkinAndBody) {
+  Clip clip = threeJointClip();
+  clip.skeleton.add("prop", -1, Transform{{1.0F, 0.0F, 0.0F}});
+  clip.skeleton.add("prop_tip", 3, Transform{{0.0F, 0.2F, 0.0F}});
+  clip.resizeFrames(5);
+  const Clip original = threeJointClip();
+  for (int k = 0; k < 5; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      clip.local(k, j) = original.local(k, j);
+    }
+  }
+  const Result<tinygltf::Model> model = encodeAndParse({clip});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  ASSERT_EQ(model->skins.size(), 2U);
+  EXPECT_EQ(model->skins[0].joints, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(model->skins[1].joints, (std::vector<int>{3, 4}));
+  EXPECT_EQ(model->skins[1].skeleton, 3);
+  ASSERT_EQ(model->meshes.size(), 2U);
+  EXPECT_EQ(model->nodes[6].skin, 1);
+  EXPECT_EQ(model->scenes[0].nodes, (std::vector<int>{0, 3, 5, 6}));
+}
+
 TEST(GltfWriter, NoMeshOptionWritesTheSkeletonAlone) {
   const Result<tinygltf::Model> model =
       encodeAndParse({threeJointClip()}, {GltfContainer::glb, false});

@@ -89,7 +89,7 @@ TEST(Validator, SampleOutputsAreClean) {
 }
 
 // Edge cases no shared file has: a single frame, a clip that never moves, several clips, the
-// skeleton alone, and a source node with a `matrix` that gets animated.
+// skeleton alone, two roots, and a source node with a `matrix` that gets animated.
 TEST(Validator, SyntheticEdgeCasesAreClean) {
   Clip walk;
   walk.name = "walk";
@@ -124,6 +124,16 @@ TEST(Validator, SyntheticEdgeCasesAreClean) {
   write("all.gltf", {walk, still, pose}, nullptr, {GltfContainer::gltf, true});
   write("pose.glb", {pose}, nullptr, {});
   write("skeleton.glb", {walk}, nullptr, {GltfContainer::glb, false});
+  Clip twoRoots = walk;
+  twoRoots.skeleton.add("prop", -1, Transform{{1.0F, 0.0F, 0.0F}});
+  twoRoots.skeleton.add("prop_tip", 4, Transform{{0.0F, 0.3F, 0.0F}});
+  twoRoots.resizeFrames(walk.frameCount());
+  for (int k = 0; k < walk.frameCount(); ++k) {
+    for (int j = 0; j < walk.jointCount(); ++j) {
+      twoRoots.local(k, j) = walk.local(k, j);
+    }
+  }
+  write("two-roots.glb", {twoRoots}, nullptr, {});
 
   GltfSource source;
   source.model.asset.version = "2.0";
