@@ -95,27 +95,4 @@ std::optional<NamedPart> partFromName(std::string_view jointName) {
   return std::nullopt;
 }
 
-std::optional<Role> roleOfPart(BodyPart part, Side side) {
-  const bool left = side == Side::left;
-  switch (part) {
-  case hips: return Role::hips;
-  case spine: return Role::spine;
-  case chest: return Role::chest;
-  case upperChest: return Role::upperChest;
-  case neck: return Role::neck;
-  case head: return Role::head;
-  case shoulder: return left ? Role::leftShoulder : Role::rightShoulder;
-  case upperArm: return left ? Role::leftUpperArm : Role::rightUpperArm;
-  case lowerArm: return left ? Role::leftLowerArm : Role::rightLowerArm;
-  case hand: return left ? Role::leftHand : Role::rightHand;
-  case upperLeg: return left ? Role::leftUpperLeg : Role::rightUpperLeg;
-  case lowerLeg: return left ? Role::leftLowerLeg : Role::rightLowerLeg;
-  case foot: return left ? Role::leftFoot : Role::rightFoot;
-  case toes: return left ? Role::leftToes : Role::rightToes;
-  case shoulderOrUpperArm:
-  case palm: return std::nullopt;
-  }
-  return std::nullopt;
-}
-
 } // namespace emotionize

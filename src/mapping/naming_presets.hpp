@@ -40,8 +40,4 @@ struct NamedPart {
 // limb parts need exactly one side ("hip" is the hips, "LeftHip" an upper leg).
 [[nodiscard]] std::optional<NamedPart> partFromName(std::string_view jointName);
 
-// The role a part plays on a side (upperArm + left -> leftUpperArm); nothing for the ambiguous
-// shoulder and the palm, which the mapper resolves.
-[[nodiscard]] std::optional<Role> roleOfPart(BodyPart part, Side side);
-
 } // namespace emotionize
