@@ -1,20 +1,8 @@
 #include "io/bvh_lexer.hpp"
 
 #include <charconv>
-#include <cmath>
 
 namespace emotionize {
-
-namespace {
-
-bool isSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
-}
-
-// Largest magnitude that still converts to a finite float.
-constexpr double kFloatLimit = 3.4e38;
-
-} // namespace
 
 BvhLexer::BvhLexer(std::string_view text, std::string displayName)
     : pos_(text.data()), end_(text.data() + text.size()), lineStart_(text.data()),
@@ -68,22 +56,12 @@ std::string_view BvhLexer::restOfLine() {
   return {start, static_cast<size_t>(last - start)};
 }
 
-Result<double> BvhLexer::number() {
-  const char* start = pos_;
-  const char* digits = (pos_ != end_ && *pos_ == '+') ? pos_ + 1 : pos_;
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(digits, end_, value);
-  const char* after = tokenEnd(start);
-  const std::string_view token(start, static_cast<size_t>(after - start));
-  if (ptr != after || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+Error BvhLexer::numberError(const char* start, bool whole, std::errc ec) const {
+  const std::string_view token(start, static_cast<size_t>(tokenEnd(start) - start));
+  if (!whole || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
     return errorAt(start, "expected a number, found " + describeToken(token));
   }
-  if (ec == std::errc::result_out_of_range || !std::isfinite(value) ||
-      std::abs(value) > kFloatLimit) {
-    return errorAt(start, "expected a finite number, found " + describeToken(token));
-  }
-  pos_ = after;
-  return value;
+  return errorAt(start, "expected a finite number, found " + describeToken(token));
 }
 
 bool BvhLexer::integer(long long& value) {

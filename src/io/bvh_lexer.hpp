@@ -8,8 +8,11 @@
 // optional fraction and exponent (".0333", "-1.2e-05"); the number must end at whitespace or
 // at the end of the text.
 
+#include <charconv>
+#include <cmath>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 #include "core/result.hpp"
 
@@ -36,8 +39,19 @@ public:
   std::string_view restOfLine();
 
   // Reads a finite number at the cursor (no whitespace is skipped). On failure the cursor does
-  // not move and the error points at the offending token.
-  Result<double> number();
+  // not move and the error points at the offending token. Inline: it runs once per value.
+  Result<double> number() {
+    const char* start = pos_;
+    const char* digits = (pos_ != end_ && *pos_ == '+') ? pos_ + 1 : pos_;
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(digits, end_, value);
+    const bool whole = ptr == end_ || isSpace(*ptr); // the number is the whole token
+    if (ec == std::errc() && whole && std::abs(value) <= kFloatLimit) {
+      pos_ = ptr;
+      return value;
+    }
+    return numberError(start, whole, ec);
+  }
   // Reads a non-negative integer token after skipping whitespace, into `value`; false when the
   // token is not one (the cursor then stands on the token's start).
   bool integer(long long& value);
@@ -57,8 +71,13 @@ public:
   [[nodiscard]] int line() const { return line_; }
   [[nodiscard]] const std::string& displayName() const { return displayName_; }
 
+  static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+  // Largest magnitude that still converts to a finite float.
+  static constexpr double kFloatLimit = 3.4e38;
+
 private:
   [[nodiscard]] const char* tokenEnd(const char* from) const;
+  [[nodiscard]] Error numberError(const char* start, bool whole, std::errc ec) const;
 
   const char* pos_;
   const char* end_;
