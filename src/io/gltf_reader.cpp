@@ -193,18 +193,25 @@ Result<AnimationClip> readAnimation(const GltfSource& source, const Skeleton& sk
                                     const std::string& file) {
   const tinygltf::Animation& animation = source.model.animations[a];
   const std::string path = "animations[" + std::to_string(a) + "]";
+  // The samplers that channels with a target node use (weights included: their keys count for
+  // the rate); trackOf maps a sampler index to its entry in `tracks`.
   std::vector<SamplerTrack> tracks;
-  for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
-    Result<SamplerTrack> track = loadSamplerTrack(source.model, a, static_cast<int>(s), file);
+  std::vector<int> trackOf(animation.samplers.size(), -1);
+  for (const tinygltf::AnimationChannel& channel : animation.channels) {
+    if (channel.target_node < 0 || trackOf[channel.sampler] != -1) {
+      continue;
+    }
+    Result<SamplerTrack> track = loadSamplerTrack(source.model, a, channel.sampler, file);
     if (!track) {
       return track.error();
     }
+    trackOf[channel.sampler] = static_cast<int>(tracks.size());
     tracks.push_back(std::move(*track));
   }
   for (const tinygltf::AnimationChannel& channel : animation.channels) {
     if (channel.target_node >= 0 && channel.target_path == "rotation") {
       const std::string output = path + ".samplers[" + std::to_string(channel.sampler) + "].output";
-      if (Status s = checkRotationKeys(tracks[channel.sampler], file, output); !s) {
+      if (Status s = checkRotationKeys(tracks[trackOf[channel.sampler]], file, output); !s) {
         return s.error();
       }
     }
@@ -244,7 +251,7 @@ Result<AnimationClip> readAnimation(const GltfSource& source, const Skeleton& sk
       continue; // morph weights stay in the document for the writer
     }
     const int joint = source.node_joint[channel.target_node];
-    const SamplerTrack& track = tracks[channel.sampler];
+    const SamplerTrack& track = tracks[trackOf[channel.sampler]];
     for (int k = 0; k < clip.frameCount(); ++k) {
       Transform& local = clip.local(k, joint);
       const double t = clip.timeOf(k);

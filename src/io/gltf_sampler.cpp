@@ -13,7 +13,7 @@ namespace {
 
 using Value = std::array<float, 4>;
 
-// Element `index` of the key's value (CUBICSPLINE keeps in-tangent, value, out-tangent).
+// Part `part` of key `key` (CUBICSPLINE stores in-tangent, value, out-tangent per key).
 Value element(const SamplerTrack& track, std::size_t key, int part) {
   const std::size_t perKey = track.interpolation == Interpolation::cubicSpline ? 3 : 1;
   const std::size_t index = key * perKey + (perKey == 3 ? static_cast<std::size_t>(part) : 0);
