@@ -3,6 +3,7 @@
 // +Z, its left side at +X) whose joints each naming convention renames. A template joint left
 // out of the names is left out of the rig, its children hang from the nearest kept ancestor.
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -59,9 +60,30 @@ inline std::vector<TemplateJoint> humanoidTemplate() {
   return joints;
 }
 
+// The arm joints (upper arm down to the fingers) of one side hang `degrees` below the T-pose,
+// turned about the shoulder joint: an A-pose.
+inline glm::vec3 dropArm(const TemplateJoint& joint, float degrees) {
+  const bool arm = joint.key.find("Arm") != std::string::npos ||
+                   joint.key.find("Hand") != std::string::npos ||
+                   joint.key.find("Index") != std::string::npos;
+  if (!arm || joint.key.find("Shoulder") != std::string::npos) {
+    return joint.position;
+  }
+  const float side = joint.position.x > 0.0F ? -1.0F : 1.0F;
+  const glm::vec3 shoulder{-side * 0.18F, 1.45F, 0.0F};
+  const float a = glm::radians(degrees) * side;
+  const glm::vec3 d = joint.position - shoulder;
+  return shoulder + glm::vec3{d.x * std::cos(a) - d.y * std::sin(a),
+                              d.x * std::sin(a) + d.y * std::cos(a), d.z};
+}
+
+struct RigShape {
+  bool mirror = false;       // every joint at -x, so "left" names lie on the character's right
+  float arm_drop_deg = 0.0F; // 0: T-pose, 45: A-pose
+};
+
 // A one-frame clip (the rest pose) of the template joints named in `names` (key -> joint name).
-// `mirror` puts every joint at -x, so "left" names lie on the character's right.
-inline Clip humanoidClip(const std::map<std::string, std::string>& names, bool mirror = false) {
+inline Clip humanoidClip(const std::map<std::string, std::string>& names, RigShape shape = {}) {
   Clip clip;
   clip.name = "rig";
   std::map<std::string, int> index;
@@ -69,8 +91,8 @@ inline Clip humanoidClip(const std::map<std::string, std::string>& names, bool m
   std::map<std::string, glm::vec3> position;
   for (const TemplateJoint& joint : humanoidTemplate()) {
     parentOf[joint.key] = joint.parent;
-    position[joint.key] =
-        mirror ? glm::vec3{-joint.position.x, joint.position.y, joint.position.z} : joint.position;
+    const glm::vec3 p = dropArm(joint, shape.arm_drop_deg);
+    position[joint.key] = shape.mirror ? glm::vec3{-p.x, p.y, p.z} : p;
     const auto named = names.find(joint.key);
     if (named == names.end()) {
       continue;

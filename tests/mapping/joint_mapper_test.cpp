@@ -305,6 +305,49 @@ TEST(JointMapper, StructureSkipsPelvisBonesAndFollowsTheLongestFinger) {
   expectTemplateRoles(names, MatchSource::structure);
 }
 
+Names mixamoNames() {
+  return sidedNames({{"hips", "Hips"}, {"spine", "Spine"}, {"neck", "Neck"}, {"head", "Head"}},
+                    {{"Shoulder", "Shoulder"},
+                     {"UpperArm", "Arm"},
+                     {"LowerArm", "ForeArm"},
+                     {"Hand", "Hand"},
+                     {"UpperLeg", "UpLeg"},
+                     {"LowerLeg", "Leg"},
+                     {"Foot", "Foot"},
+                     {"Toes", "ToeBase"}},
+                    {"Left", "", "Right", ""});
+}
+
+TEST(JointMapper, APoseByNameAndByStructure) {
+  for (const Names& names : {mixamoNames(), numberedNames(true)}) {
+    const Clip clip = humanoidClip(names, {.arm_drop_deg = 45.0F});
+    const Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
+    ASSERT_TRUE(mapping.ok()) << mapping.error().message();
+    for (const Role role : {Role::leftUpperArm, Role::leftHand, Role::rightLowerArm,
+                            Role::rightHand, Role::leftFoot, Role::head}) {
+      EXPECT_EQ(jointName(clip, *mapping, role), names.at(std::string(roleName(role))))
+          << roleName(role);
+    }
+    EXPECT_TRUE(mapping->warnings.empty());
+  }
+}
+
+TEST(JointMapper, RestPoseLyingAlongXUsesTheStandingFirstFrame) {
+  Clip clip = humanoidClip(mixamoNames());
+  // Zero rotation lies along +X (as Bandai Namco's rigs do); the animation stands it up.
+  clip.skeleton.rest[0].rotation =
+      glm::angleAxis(glm::radians(-90.0F), glm::vec3{0.0F, 0.0F, 1.0F});
+  clip.resizeFrames(2);
+  clip.local(0, 0).rotation = glm::quat{1.0F, 0.0F, 0.0F, 0.0F};
+  clip.local(1, 0).rotation = glm::quat{1.0F, 0.0F, 0.0F, 0.0F};
+  const Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
+  ASSERT_TRUE(mapping.ok()) << mapping.error().message();
+  EXPECT_EQ(jointName(clip, *mapping, Role::leftUpperArm), "LeftArm");
+  EXPECT_NEAR(mapping->frame.up.y, 1.0F, 1e-2F);
+  EXPECT_NEAR(mapping->frame.forward.z, 1.0F, 1e-2F);
+  EXPECT_TRUE(mapping->warnings.empty());
+}
+
 TEST(JointMapper, CharacterFrameOfATPoseFacingPlusZ) {
   const Clip clip = humanoidClip(numberedNames(true));
   const Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
@@ -328,7 +371,7 @@ TEST(JointMapper, MirroredRigWarnsThatLeftLiesOnTheRight) {
                                {"Foot", "Foot"},
                                {"Toes", "ToeBase"}},
                               {"Left", "", "Right", ""}),
-                   /*mirror=*/true);
+                   {.mirror = true});
   const Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
   ASSERT_TRUE(mapping.ok()) << mapping.error().message();
   EXPECT_EQ(jointName(clip, *mapping, Role::leftUpperArm), "LeftArm");
