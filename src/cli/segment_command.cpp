@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/logging.hpp"
 #include "io/atomic_file.hpp"
 #include "io/motion_reader.hpp"
 #include "mapping/character_file.hpp"
@@ -161,7 +162,10 @@ Subcommand addSegmentCommand(CLI::App& app) {
   sub->add_option("--map", options->map_file, "joint mapping (JSON, role -> joint name)");
   sub->add_option("--character", options->character_file,
                   "character file: mapping and per-animation settings (JSON)");
-  return {sub, [options]() { return runSegment(*options); }};
+  return {sub, [options]() {
+            setupLogging(LogFormat::text, Verbosity::normal);
+            return runSegment(*options);
+          }};
 }
 
 } // namespace emotionize
