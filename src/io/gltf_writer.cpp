@@ -83,7 +83,11 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
   };
   std::vector<Track> tracks;
   for (int joint = 0; joint < clip.jointCount(); ++joint) {
-    const Transform rest = nodeTransform(model.nodes[jointNode[joint]]);
+    const tg::Node& node = model.nodes[jointNode[joint]];
+    if (node.skin >= 0 && node.children.empty()) {
+      continue; // a skinned mesh ignores its node's transform, and nothing hangs below it
+    }
+    const Transform rest = nodeTransform(node);
     for (const TrackPath path : kPaths) {
       if (leavesRest(clip, joint, path, rest)) {
         tracks.push_back({joint, path});

@@ -23,7 +23,8 @@
 // scale; no byteStride on animation buffer views. A track equal to its node's own transform
 // within 1e-6 at every frame is left out (a clip where every track is constant keeps its first
 // joint's rotation track, since an animation needs a channel). A node that gets animated and
-// had a `matrix` is rewritten as translation/rotation/scale.
+// had a `matrix` is rewritten as translation/rotation/scale. A node carrying a skinned mesh (and
+// no children) is never animated: skinning ignores its transform.
 
 #include <filesystem>
 #include <vector>

@@ -404,6 +404,34 @@ TEST(GltfWriter, ImageWithoutBytesOrUriIsAnError) {
   EXPECT_EQ(bytes.error().where, "images[0]");
 }
 
+// Animating a skinned mesh's own node has no effect (the validator warns about it), so a clip
+// that moves one (a mapping that took a mesh node for a bone) gets no channel for it.
+TEST(GltfWriter, SkinnedMeshNodeIsNeverAnimated) {
+  GltfSource source;
+  source.model.nodes.resize(2);
+  source.model.nodes[0].name = "hand";
+  source.model.nodes[1].name = "handMesh";
+  source.model.nodes[1].skin = 0;
+  source.model.skins.resize(1);
+  source.model.skins[0].joints = {0};
+  source.model.scenes.resize(1);
+  source.model.scenes[0].nodes = {0, 1};
+  source.joint_node = {0, 1};
+  source.node_joint = {0, 1};
+  Clip clip;
+  clip.name = "wave";
+  clip.skeleton.add("hand", -1, Transform{});
+  clip.skeleton.add("handMesh", -1, Transform{});
+  clip.resizeFrames(2);
+  clip.local(1, 0).rotation = glm::angleAxis(0.5F, glm::vec3(0, 0, 1));
+  clip.local(1, 1).rotation = glm::angleAxis(0.5F, glm::vec3(0, 0, 1));
+  Result<std::vector<unsigned char>> bytes = encodeGltf({clip}, &source, {});
+  ASSERT_TRUE(bytes.ok()) << bytes.error().message();
+  const tinygltf::Model model = parse(bytes.value());
+  ASSERT_EQ(model.animations[0].channels.size(), 1U);
+  EXPECT_EQ(model.animations[0].channels[0].target_node, 0);
+}
+
 class TemporaryFolder : public ::testing::Test {
 protected:
   void SetUp() override {
