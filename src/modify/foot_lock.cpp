@@ -72,20 +72,27 @@ struct Floors {
   float toes = 0.0F;
 };
 
-std::vector<Floors> sourceFloors(const Clip& source, const std::vector<LegChain>& legs,
-                                 const glm::vec3& up) {
-  const std::vector<glm::vec3> positions = modelPositions(source);
-  const int joints = source.jointCount();
+// The lowest height of each leg's foot and toes over the source's frames and over the
+// time-warped source (interpolating between frames can dip a little below every sample).
+std::vector<Floors> sourceFloors(const Clip& source, const WarpedSource& warped,
+                                 const std::vector<LegChain>& legs, const glm::vec3& up) {
   std::vector<Floors> floors(
       legs.size(), {std::numeric_limits<float>::max(), std::numeric_limits<float>::max()});
-  for (int k = 0; k < source.frameCount(); ++k) {
+  const auto lower = [&](const std::vector<Transform>& model) {
     for (size_t i = 0; i < legs.size(); ++i) {
-      const auto at = [&](int joint) { return positions[static_cast<size_t>(k) * joints + joint]; };
-      floors[i].foot = std::min(floors[i].foot, heightOf(at(legs[i].chain.end), up));
+      floors[i].foot = std::min(floors[i].foot, heightOf(model[legs[i].chain.end].translation, up));
       if (legs[i].toes >= 0) {
-        floors[i].toes = std::min(floors[i].toes, heightOf(at(legs[i].toes), up));
+        floors[i].toes = std::min(floors[i].toes, heightOf(model[legs[i].toes].translation, up));
       }
     }
+  };
+  std::vector<Transform> model;
+  for (int k = 0; k < source.frameCount(); ++k) {
+    localToModel(source.skeleton, framePose(source, k), model);
+    lower(model);
+  }
+  for (const std::vector<Transform>& frame : warped.model) {
+    lower(frame);
   }
   return floors;
 }
@@ -155,7 +162,7 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
 
   const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
-  const std::vector<Floors> floors = sourceFloors(source, legs, up);
+  const std::vector<Floors> floors = sourceFloors(source, warped, legs, up);
   const int joints = output.jointCount();
   std::vector<Transform> model;
   for (int k = 0; k < output.frameCount(); ++k) {

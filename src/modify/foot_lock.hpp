@@ -7,7 +7,7 @@
 // each side of a contact (smoothstep weights, so there is no pop). When a planted leg cannot
 // reach, the hips joint is lowered along the vertical (verticalAxis of the character's up) (by at
 // most a quarter of the leg length). Afterwards no foot or toe joint of either leg is below the
-// lowest height it has in the source (the source's floor level).
+// lowest height it has in the source or the time-warped source (the source's floor level).
 //
 // Only thigh, shin, foot and toe local rotations and the hips joint's local translation change;
 // horizontal root motion stays the source's, retimed by the warp, so the planted feet and the

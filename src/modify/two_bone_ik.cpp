@@ -7,6 +7,9 @@ namespace emotionize {
 namespace {
 
 constexpr float kTiny = 1e-6F;
+// A pole this far (times the shorter bone) from the upper->target line fixes the bend side
+// fully; closer poles twist the chain proportionally less.
+constexpr float kClearPoleFraction = 0.2F;
 
 // A unit vector perpendicular to `v` (v non-zero).
 glm::vec3 anyPerpendicular(const glm::vec3& v) {
@@ -111,14 +114,20 @@ TwoBoneIkResult solveTwoBoneIk(const TwoBoneIkInput& in) {
     }
     const glm::quat swing = rotationBetween(folded - a, aim);
 
-    // 3. Twist about the upper->target line so the knee lies on the pole's side.
+    // 3. Twist about the upper->target line so the knee lies on the pole's side. A pole close
+    //    to that line says little about the side (a nearly straight leg): the twist fades out
+    //    with the pole's distance from the line, so the chain never spins about itself.
     glm::quat twist{1.0F, 0.0F, 0.0F, 0.0F};
     if (glm::length(aim) >= kTiny) {
       const glm::vec3 line = glm::normalize(aim);
       const glm::vec3 knee = perpendicularPart(swing * (b - a), line);
       const glm::vec3 pole = perpendicularPart(in.pole - a, line);
-      if (glm::length(knee) > kTiny && glm::length(pole) > kTiny) {
-        twist = glm::angleAxis(signedAngle(knee, pole, line), line);
+      const float poleDistance = glm::length(pole);
+      if (glm::length(knee) > kTiny && poleDistance > kTiny) {
+        const float clearPole = kClearPoleFraction * std::min(upperLength, lowerLength);
+        const float x = std::min(1.0F, poleDistance / clearPole);
+        const float confidence = x * x * (3.0F - 2.0F * x);
+        twist = glm::angleAxis(confidence * signedAngle(knee, pole, line), line);
       }
     }
 

@@ -12,10 +12,12 @@
 // end) so the chain gets the right length, then the upper joint swings the end onto the target
 // and twists about the upper->target line so the lower joint (knee, elbow) lies on the pole's
 // side: the bend plane contains the pole. Pass the current knee as the pole to keep the bend
-// plane. An unreachable target gets the chain straightened towards it (the closest point along
-// the line upper->target). Straight chains, a pole on the upper->target line, a target on the
-// upper joint and zero-length bones are handled without NaN (a zero-length bone leaves the
-// other bone to aim alone; two zero-length bones change nothing).
+// plane. A pole within 0.2 x the shorter bone of the upper->target line twists the chain only
+// partly (none at all on the line): there the bend side is ill-defined and following it would
+// spin the leg about itself. An unreachable target gets the chain straightened towards it (the
+// closest point along the line upper->target). Straight chains, a pole on the upper->target line, a
+// target on the upper joint and zero-length bones are handled without NaN (a zero-length bone
+// leaves the other bone to aim alone; two zero-length bones change nothing).
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
