@@ -1,5 +1,6 @@
 #include "emotion/measure.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/pose.hpp"
@@ -9,25 +10,67 @@
 namespace emotionize {
 namespace {
 
-// Largest angle between two rotations of `joint` in frames [start, end], by a double sweep:
-// the frame furthest from the first, then the frame furthest from that one.
-double angularExtent(const Clip& clip, int joint, int start, int end) {
-  const auto furthestFrom = [&](const glm::quat& from, float& angle) {
-    int best = start;
-    angle = 0.0F;
-    for (int k = start; k <= end; ++k) {
-      const float a = angleBetween(from, clip.local(k, joint).rotation);
-      if (a > angle) {
-        angle = a;
-        best = k;
-      }
-    }
-    return best;
-  };
-  float angle = 0.0F;
-  const int a = furthestFrom(clip.local(start, joint).rotation, angle);
-  furthestFrom(clip.local(a, joint).rotation, angle);
-  return glm::degrees(static_cast<double>(angle));
+// Weights of frames start..end by the path they cover (half the step on each side): sums
+// weighted so do not change when a time warp lingers in one part of a period.
+std::vector<double> pathWeights(const std::vector<double>& steps, int start, int end) {
+  std::vector<double> weight(static_cast<size_t>(end - start + 1), 0.0);
+  for (int k = start; k < end; ++k) {
+    weight[k - start] += 0.5 * steps[k];
+    weight[k + 1 - start] += 0.5 * steps[k];
+  }
+  return weight;
+}
+
+// Path-weighted mean angle (degrees) of `joint`'s local rotation from its path-weighted mean
+// over frames start..end.
+double rotationAmplitude(const Clip& clip, int joint, int start, int end) {
+  std::vector<double> steps(static_cast<size_t>(clip.frameCount()), 0.0);
+  for (int k = start; k < end; ++k) {
+    steps[k] = angleBetween(clip.local(k, joint).rotation, clip.local(k + 1, joint).rotation);
+  }
+  const std::vector<double> weight = pathWeights(steps, start, end);
+  glm::dvec4 sum(0.0);
+  double total = 0.0;
+  for (int k = start; k <= end; ++k) {
+    const glm::quat q = clip.local(k, joint).rotation; // hemisphere-continuous track
+    sum += weight[k - start] * glm::dvec4(q.x, q.y, q.z, q.w);
+    total += weight[k - start];
+  }
+  if (total < 1e-9) {
+    return 0.0;
+  }
+  sum = glm::normalize(sum);
+  const glm::quat mean(static_cast<float>(sum.w), static_cast<float>(sum.x),
+                       static_cast<float>(sum.y), static_cast<float>(sum.z));
+  double amplitude = 0.0;
+  for (int k = start; k <= end; ++k) {
+    amplitude += weight[k - start] * angleBetween(clip.local(k, joint).rotation, mean);
+  }
+  return glm::degrees(amplitude / total);
+}
+
+// The same for a scalar track (metres).
+double scalarAmplitude(const std::vector<double>& value, int start, int end) {
+  std::vector<double> steps(value.size(), 0.0);
+  for (int k = start; k < end; ++k) {
+    steps[k] = std::abs(value[k + 1] - value[k]);
+  }
+  const std::vector<double> weight = pathWeights(steps, start, end);
+  double mean = 0.0;
+  double total = 0.0;
+  for (int k = start; k <= end; ++k) {
+    mean += weight[k - start] * value[k];
+    total += weight[k - start];
+  }
+  if (total < 1e-12) {
+    return 0.0;
+  }
+  mean /= total;
+  double amplitude = 0.0;
+  for (int k = start; k <= end; ++k) {
+    amplitude += weight[k - start] * std::abs(value[k] - mean);
+  }
+  return amplitude / total;
 }
 
 void measureRange(const Clip& clip, const HumanoidMapping& mapping, const Segmentation& seg,
@@ -41,12 +84,12 @@ void measureRange(const Clip& clip, const HumanoidMapping& mapping, const Segmen
     }
     const auto category = static_cast<size_t>(info.category);
     for (const Period& period : seg.periods) {
-      sum[category] += angularExtent(clip, joint, period.start_frame, period.end_frame);
+      sum[category] += rotationAmplitude(clip, joint, period.start_frame, period.end_frame);
       ++count[category];
     }
   }
   for (size_t c = 0; c < 3; ++c) {
-    out.range_extent_deg[c] = count[c] > 0 ? sum[c] / count[c] : 0.0;
+    out.range_amplitude_deg[c] = count[c] > 0 ? sum[c] / count[c] : 0.0;
   }
 }
 
@@ -84,7 +127,23 @@ glm::vec3 headAxisLocal(const Clip& clip, int head) {
   return glm::inverse(rest[head].rotation) * bone;
 }
 
-void measurePosture(const Clip& clip, const HumanoidMapping& mapping, ClipMeasurements& out) {
+// Per period, the middle of the range the angle covers; averaged over periods. Unlike a mean
+// over frames this does not move when a time warp lingers in one part of a period.
+double periodMidrange(const std::vector<double>& angle, const Segmentation& seg) {
+  if (seg.periods.empty()) {
+    return 0.0;
+  }
+  double sum = 0.0;
+  for (const Period& period : seg.periods) {
+    const auto first = angle.begin() + period.start_frame;
+    const auto [low, high] = std::minmax_element(first, angle.begin() + period.end_frame + 1);
+    sum += 0.5 * (*low + *high);
+  }
+  return sum / static_cast<double>(seg.periods.size());
+}
+
+void measurePosture(const Clip& clip, const HumanoidMapping& mapping, const Segmentation& seg,
+                    ClipMeasurements& out) {
   const int head = mapping.joint(Role::head);
   const int neck = mapping.has(Role::neck) ? mapping.joint(Role::neck) : head;
   const int spineTop = topSpineJoint(mapping);
@@ -93,21 +152,27 @@ void measurePosture(const Clip& clip, const HumanoidMapping& mapping, ClipMeasur
   }
   const std::vector<FrameAxes> axes = characterAxesOverTime(clip, mapping);
   const glm::vec3 headAxis = headAxisLocal(clip, head);
-  glm::dvec2 headSum(0.0);
-  glm::dvec2 spineSum(0.0);
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  std::vector<double> headPitch(frames, 0.0);
+  std::vector<double> headRoll(frames, 0.0);
+  std::vector<double> spinePitch(frames, 0.0);
+  std::vector<double> spineRoll(frames, 0.0);
   std::vector<Transform> model;
   for (int k = 0; k < clip.frameCount(); ++k) {
     localToModel(clip.skeleton, framePose(clip, k), model);
-    headSum += tilt(model[head].rotation * headAxis, axes[k]);
+    const glm::dvec2 h = tilt(model[head].rotation * headAxis, axes[k]);
+    headPitch[k] = h.x;
+    headRoll[k] = h.y;
     if (spineTop >= 0 && spineTop != neck) {
-      spineSum += tilt(model[neck].translation - model[spineTop].translation, axes[k]);
+      const glm::dvec2 s = tilt(model[neck].translation - model[spineTop].translation, axes[k]);
+      spinePitch[k] = s.x;
+      spineRoll[k] = s.y;
     }
   }
-  const double n = clip.frameCount();
-  out.head_pitch_deg = headSum.x / n;
-  out.head_roll_deg = headSum.y / n;
-  out.spine_pitch_deg = spineSum.x / n;
-  out.spine_roll_deg = spineSum.y / n;
+  out.head_pitch_deg = periodMidrange(headPitch, seg);
+  out.head_roll_deg = periodMidrange(headRoll, seg);
+  out.spine_pitch_deg = periodMidrange(spinePitch, seg);
+  out.spine_roll_deg = periodMidrange(spineRoll, seg);
 }
 
 void measureMotion(const Clip& clip, const HumanoidMapping& mapping, const Segmentation& seg,
@@ -124,18 +189,16 @@ void measureMotion(const Clip& clip, const HumanoidMapping& mapping, const Segme
   }
   const int hips = mapping.joint(Role::hips);
   if (hips >= 0 && !seg.periods.empty()) {
+    // Height along the clip's up (+Y), not the leaning body's.
+    std::vector<double> height(static_cast<size_t>(clip.frameCount()));
+    for (int k = 0; k < clip.frameCount(); ++k) {
+      height[k] = tracks.at(k, hips).y;
+    }
     double sum = 0.0;
     for (const Period& period : seg.periods) {
-      double low = INFINITY;
-      double high = -INFINITY;
-      for (int k = period.start_frame; k <= period.end_frame; ++k) {
-        const double height = glm::dot(tracks.at(k, hips), mapping.frame.up);
-        low = std::min(low, height);
-        high = std::max(high, height);
-      }
-      sum += high - low;
+      sum += scalarAmplitude(height, period.start_frame, period.end_frame);
     }
-    out.bounce_extent_m = sum / static_cast<double>(seg.periods.size());
+    out.bounce_amplitude_m = sum / static_cast<double>(seg.periods.size());
   }
 }
 
@@ -163,7 +226,7 @@ ClipMeasurements measureClip(const Clip& clip, const HumanoidMapping& mapping,
   ClipMeasurements out;
   out.duration_s = clip.duration();
   measureRange(clip, mapping, segmentation, out);
-  measurePosture(clip, mapping, out);
+  measurePosture(clip, mapping, segmentation, out);
   measureMotion(clip, mapping, segmentation, out);
   return out;
 }
@@ -176,9 +239,9 @@ nlohmann::ordered_json compareMeasurements(const ClipMeasurements& before,
   for (const RangeCategory c : {RangeCategory::A, RangeCategory::B, RangeCategory::C}) {
     const auto i = static_cast<size_t>(c);
     range[std::string(categoryName(c))] =
-        ratio(before.range_extent_deg[i], after.range_extent_deg[i], "deg");
+        ratio(before.range_amplitude_deg[i], after.range_amplitude_deg[i], "deg");
   }
-  range["bounce"] = ratio(before.bounce_extent_m, after.bounce_extent_m, "m");
+  range["bounce"] = ratio(before.bounce_amplitude_m, after.bounce_amplitude_m, "m");
   nlohmann::ordered_json posture;
   posture["head_pitch_deg"] = difference(before.head_pitch_deg, after.head_pitch_deg);
   posture["head_roll_deg"] = difference(before.head_roll_deg, after.head_roll_deg);

@@ -8,12 +8,14 @@
 // tempo, not range or posture):
 // - tempo: duration, and the main end effector's mean speed (body-space path length /
 //   duration);
-// - range: per category (A, B, C), the angular extent of each mapped joint's local rotation
-//   within each period (the angle between the two poses furthest apart, found by a double
-//   sweep), averaged over joints and periods; and the hips' vertical extent per period;
-// - posture: the mean pitch (positive forward) and roll (positive to the character's right)
-//   of the head's direction and of the upper spine's direction (top spine joint to neck) in
-//   the character frame turned with the hips (emotion/body_frame.hpp), degrees.
+// - range: per category (A, B, C), the amplitude of each mapped joint's local rotation about
+//   its period mean (the mean angle from it), averaged over joints and periods; and the same
+//   for the hips' height (+Y, metres). Means and averages are weighted by the path each frame
+//   covers, not by time, so a time warp does not change them;
+// - posture: the pitch (positive forward) and roll (positive to the character's right) of the
+//   head's direction and of the upper spine's direction (top spine joint to neck) in the
+//   character frame turned with the hips (emotion/body_frame.hpp), degrees: per period the
+//   middle of the range the angle covers, averaged over periods.
 
 #include <array>
 
@@ -28,8 +30,8 @@ namespace emotionize {
 struct ClipMeasurements {
   double duration_s = 0.0;
   double effector_speed_mps = 0.0;
-  std::array<double, 3> range_extent_deg{}; // by RangeCategory; 0 when no joint is mapped
-  double bounce_extent_m = 0.0;
+  std::array<double, 3> range_amplitude_deg{}; // by RangeCategory; 0 when none is mapped
+  double bounce_amplitude_m = 0.0;
   double head_pitch_deg = 0.0;
   double head_roll_deg = 0.0;
   double spine_pitch_deg = 0.0;

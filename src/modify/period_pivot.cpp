@@ -7,7 +7,7 @@ namespace emotionize {
 namespace {
 
 // Each side of a boundary, the cross-fade covers this share of the shorter period.
-constexpr double kFadeShare = 0.2;
+constexpr double kFadeShare = 0.1;
 
 float smoothstep(double t) {
   const double c = std::clamp(t, 0.0, 1.0);

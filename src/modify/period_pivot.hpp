@@ -1,7 +1,7 @@
 #pragma once
 // The pivot the range modifier scales about, frame by frame: the mean of the frame's period,
 // cross-faded into the neighbouring period's mean near each boundary so the scaled motion has
-// no step where periods meet. Outside the cross-fades (the middle 60% of every period) the
+// no step where periods meet. Outside the cross-fades (the middle 80% of every period) the
 // pivot is exactly the period's mean.
 //
 // Loops: when the clip's first and last poses match, the last and first periods are

@@ -119,7 +119,10 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
   }
   const int hips = mapping.joint(Role::hips);
   if (hips >= 0 && hips < clip.jointCount() && settings.bounce_scale != 1.0) {
-    scaleBounce(clip, hips, mapping.frame.up, segmentation.periods, blend, settings.bounce_scale);
+    // Height is along the clip's +Y (the Clip convention), not the character's up, which leans
+    // with the body and would mix forward travel into the bounce.
+    scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, blend,
+                settings.bounce_scale);
   }
   clip.makeHemisphereContinuous();
 }

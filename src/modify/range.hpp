@@ -4,7 +4,7 @@
 // deviation's angle about its own axis, shortest arc, is multiplied by the joint's factor
 // (RangeSettings::scaleFor(role)). 1 keeps the joint as it is, 0 holds the period's mean pose,
 // 2 doubles every swing. The hips' vertical position is scaled the same way about its period
-// mean height (bounce_scale), in model space along the character's up axis.
+// mean height (bounce_scale), in model space along +Y (the clip's up).
 // Unmapped joints (fingers, props) and translations other than the hips' are untouched.
 // Rotations stay hemisphere-continuous.
 
