@@ -62,11 +62,10 @@ std::string quoted(const RigView& rig, int joint) {
 
 // Lowest or highest value of dot(position, axis) over a joint's subtree.
 void extentAlong(const RigView& rig, int joint, const glm::vec3& axis, float& low, float& high) {
-  const float v = glm::dot(rig.position(joint), axis);
-  low = std::min(low, v);
-  high = std::max(high, v);
-  for (const int child : rig.children(joint)) {
-    extentAlong(rig, child, axis, low, high);
+  for (const int j : rig.subtree(joint)) {
+    const float v = glm::dot(rig.position(j), axis);
+    low = std::min(low, v);
+    high = std::max(high, v);
   }
 }
 

@@ -63,11 +63,28 @@ int RigView::root(int joint) const {
 }
 
 float RigView::reach(int from, int joint) const {
-  float best = glm::distance(position(from), position(joint));
-  for (const int child : children_[joint]) {
-    best = std::max(best, reach(from, child));
+  // An explicit stack: a rig may be a chain thousands of joints deep.
+  float best = 0.0F;
+  std::vector<int> stack{joint};
+  while (!stack.empty()) {
+    const int j = stack.back();
+    stack.pop_back();
+    best = std::max(best, glm::distance(position(from), position(j)));
+    stack.insert(stack.end(), children_[j].begin(), children_[j].end());
   }
   return best;
+}
+
+std::vector<int> RigView::subtree(int joint) const {
+  std::vector<int> out;
+  std::vector<int> stack{joint};
+  while (!stack.empty()) {
+    const int j = stack.back();
+    stack.pop_back();
+    out.push_back(j);
+    stack.insert(stack.end(), children_[j].begin(), children_[j].end());
+  }
+  return out;
 }
 
 std::vector<int> RigView::pathBetween(int ancestor, int joint) const {

@@ -36,6 +36,8 @@ public:
   [[nodiscard]] int root(int joint) const;
   // Largest distance from `from`'s position to any joint of `joint`'s subtree (itself included).
   [[nodiscard]] float reach(int from, int joint) const;
+  // `joint` and every joint below it (in no particular order).
+  [[nodiscard]] std::vector<int> subtree(int joint) const;
   // The joints strictly between `ancestor` and `joint`, top-down; empty unless ancestry holds.
   [[nodiscard]] std::vector<int> pathBetween(int ancestor, int joint) const;
 

@@ -56,10 +56,17 @@ std::optional<std::pair<int, int>> mostAlikePair(const std::vector<Branch>& bran
   return best;
 }
 
-// The first joint at or below `top` with three or more significant branches.
+bool mayBranch(const RigView& rig, int joint) {
+  return rig.jointChildren(joint).size() >= 3;
+}
+
+// The first joint (in skeleton order) at or below `top` with three or more significant
+// branches.
 int branchingBelow(const RigView& rig, int top) {
-  for (int j = top; j < rig.size(); ++j) {
-    if (rig.isAncestorOrSelf(top, j) && significantBranches(rig, j).size() >= 3) {
+  std::vector<int> joints = rig.subtree(top);
+  std::sort(joints.begin(), joints.end());
+  for (const int j : joints) {
+    if (mayBranch(rig, j) && significantBranches(rig, j).size() >= 3) {
       return j;
     }
   }
@@ -67,15 +74,12 @@ int branchingBelow(const RigView& rig, int top) {
 }
 
 glm::vec3 subtreeCentroid(const RigView& rig, int joint) {
+  const std::vector<int> joints = rig.subtree(joint);
   glm::vec3 sum{0.0F};
-  int count = 0;
-  for (int j = joint; j < rig.size(); ++j) {
-    if (rig.isAncestorOrSelf(joint, j)) {
-      sum += rig.position(j);
-      ++count;
-    }
+  for (const int j : joints) {
+    sum += rig.position(j);
   }
-  return sum / static_cast<float>(count);
+  return sum / static_cast<float>(joints.size());
 }
 
 // The chain from `first` down the farthest-reaching child, end markers skipped.
@@ -172,6 +176,9 @@ struct Trunk {
 
 std::optional<Trunk> findTrunk(const RigView& rig) {
   for (int hips = 0; hips < rig.size(); ++hips) {
+    if (!mayBranch(rig, hips)) {
+      continue;
+    }
     const std::vector<Branch> lower = significantBranches(rig, hips);
     if (lower.size() < 3) {
       continue;

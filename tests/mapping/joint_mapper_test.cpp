@@ -432,6 +432,19 @@ TEST(JointMapper, ChainIsRefusedListingMissingRolesAndHowToMap) {
   EXPECT_NE(message.find("--map FILE.json"), std::string::npos) << message;
 }
 
+TEST(JointMapper, VeryDeepChainIsRefusedNotOverflowed) {
+  Clip clip;
+  clip.name = "rope";
+  for (int i = 0; i < 200000; ++i) {
+    clip.skeleton.add("link" + std::to_string(i), i - 1, Transform{{0.0F, 0.01F, 0.0F}});
+  }
+  clip.resizeFrames(1);
+  const Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
+  ASSERT_FALSE(mapping.ok());
+  EXPECT_NE(mapping.error().message().find("(the skeleton has 200000 joints)"), std::string::npos)
+      << mapping.error().message();
+}
+
 // A four-legged animal with humanoid names: horizontal spine, "arms" standing on the ground.
 Clip quadruped() {
   Clip clip;
