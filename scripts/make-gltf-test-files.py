@@ -138,6 +138,7 @@ def good_files():
                             (hips, "rotation", quarter, spin, "LINEAR", {})])
     write_json(out / "step.gltf", doc.gltf())
     (out / "step.glb").write_bytes(doc.glb())
+    (out / "glb_named_gltf.gltf").write_bytes(doc.glb())  # the bytes, not the name, decide
 
     # CUBICSPLINE over [0, 2] s: value 0 -> 1 with out-tangent 3 at the first key, in-tangent 0
     # at the second; a rotation with zero tangents between 0 and 90 degrees about Y. A LINEAR
@@ -230,6 +231,12 @@ def good_files():
     doc.animation("wiggle", [(0, "rotation", [0.0, 1.0], quat_y(0) + quat_y(45), "LINEAR", {})])
     write_json(out / "hierarchy.gltf", doc.gltf())
 
+    # One key only: nothing to learn a rate from.
+    doc = Doc()
+    hips = doc.node("hips")
+    doc.animation("pose", [(hips, "translation", [0.25], [1, 2, 3], "LINEAR", {})])
+    write_json(out / "single_key.gltf", doc.gltf())
+
     # The buffer in a .bin file next to the .gltf.
     doc, _, _ = two_joint_doc()
     (out / "external.bin").write_bytes(bytes(doc.bin))
@@ -310,6 +317,9 @@ def broken_files():
     (out / "truncated.glb").write_bytes(doc.glb()[:100])
     text = json.dumps(doc.gltf(), indent=1)
     (out / "invalid_json.gltf").write_text(text[: text.index('"nodes"')] + '"nodes": [\n')
+
+    (out / "json_named_glb.glb").write_text(text)
+    mutate("scene_lists_child.gltf", set_in("scenes", 0, "nodes", [0, 1]))
 
     # The file uri_outside_folder.gltf points at: present, so only the fence keeps it out.
     (ROOT / "outside.bin").write_bytes(bytes(doc.bin))

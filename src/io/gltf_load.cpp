@@ -1,5 +1,6 @@
 #include "io/gltf_load.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstring>
@@ -145,6 +146,17 @@ std::optional<Error> checkUris(const nlohmann::json& document, const std::string
   return std::nullopt;
 }
 
+bool hasGlbMagic(const std::vector<unsigned char>& bytes) {
+  return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+}
+
+bool hasGlbExtension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".glb";
+}
+
 // The JSON text of a file: all of a .gltf, the first chunk of a .glb. A .glb whose header does
 // not match its size is an Error; other container defects are left for tinygltf to describe.
 Result<std::optional<std::string>> jsonText(const std::vector<unsigned char>& bytes, bool binary,
@@ -155,8 +167,9 @@ Result<std::optional<std::string>> jsonText(const std::vector<unsigned char>& by
   constexpr std::size_t kHeader = 12;
   constexpr std::size_t kChunkHeader = 8;
   constexpr std::uint32_t kJsonChunk = 0x4E4F534A;
-  if (bytes.size() < kHeader || std::memcmp(bytes.data(), "glTF", 4) != 0) {
-    return Error{file, "not a binary glTF file: expected 'glTF' in its first 4 bytes"};
+  if (bytes.size() < kHeader) {
+    return Error{file, "truncated: " + std::to_string(bytes.size()) +
+                           " bytes, less than the 12-byte .glb header"};
   }
   std::uint32_t total = 0;
   std::memcpy(&total, bytes.data() + 8, 4);
@@ -222,7 +235,7 @@ std::optional<Error> precheck(const std::vector<unsigned char>& bytes, bool bina
 
 } // namespace
 
-Result<GltfDocument> loadGltfDocument(const fs::path& path, bool binary) {
+Result<GltfDocument> loadGltfDocument(const fs::path& path) {
   const std::string file = path.filename().string();
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -236,6 +249,11 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path, bool binary) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
     return Error{file, "the file is larger than 4 GiB, which tinygltf cannot read"};
   }
+  // The container is what the bytes say; the extension only has to agree for .glb.
+  const bool binary = hasGlbMagic(bytes);
+  if (!binary && hasGlbExtension(path)) {
+    return Error{file, "not a binary glTF file: expected 'glTF' in its first 4 bytes"};
+  }
   if (std::optional<Error> problem = precheck(bytes, binary, file)) {
     return *problem;
   }
@@ -246,6 +264,7 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path, bool binary) {
     return Error{path.string(), "cannot resolve the file's folder: " + error.message()};
   }
   GltfDocument document;
+  document.binary = binary;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageEncoded, &document.model);
   loader.SetFsCallbacks(tinygltf::FsCallbacks{

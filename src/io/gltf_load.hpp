@@ -21,10 +21,11 @@ namespace emotionize {
 
 struct GltfDocument {
   tinygltf::Model model;
+  bool binary = false; // a .glb container (told by its first bytes, whatever the extension)
   std::vector<std::string> warnings;
 };
 
-// `binary` selects the .glb container. Errors use the file's name as their location.
-[[nodiscard]] Result<GltfDocument> loadGltfDocument(const std::filesystem::path& path, bool binary);
+// Errors use the file's name as their location. A file named .glb must be a .glb container.
+[[nodiscard]] Result<GltfDocument> loadGltfDocument(const std::filesystem::path& path);
 
 } // namespace emotionize

@@ -1,7 +1,6 @@
 #include "io/gltf_reader.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -271,19 +270,11 @@ Result<AnimationClip> readAnimation(const GltfSource& source, const Skeleton& sk
   return out;
 }
 
-bool isGlb(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".glb";
-}
-
 } // namespace
 
 Result<MotionFile> readGltf(const std::filesystem::path& path) {
   const std::string file = path.filename().string();
-  const bool binary = isGlb(path);
-  Result<GltfDocument> document = loadGltfDocument(path, binary);
+  Result<GltfDocument> document = loadGltfDocument(path);
   if (!document) {
     return document.error();
   }
@@ -292,7 +283,7 @@ Result<MotionFile> readGltf(const std::filesystem::path& path) {
   }
   auto source = std::make_shared<GltfSource>();
   source->model = std::move(document->model);
-  source->binary = binary;
+  source->binary = document->binary;
   const tinygltf::Model& model = source->model;
 
   const std::vector<int> parent = nodeParents(model);
@@ -307,7 +298,7 @@ Result<MotionFile> readGltf(const std::filesystem::path& path) {
 
   MotionFile out;
   out.path = path;
-  out.format = binary ? MotionFormat::glb : MotionFormat::gltf;
+  out.format = source->binary ? MotionFormat::glb : MotionFormat::gltf;
   out.notes = std::move(document->warnings);
   for (std::size_t a = 0; a < model.animations.size(); ++a) {
     Result<AnimationClip> clip = readAnimation(*source, skeleton, static_cast<int>(a), file);

@@ -1,5 +1,6 @@
 #include "io/gltf_validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <map>
@@ -96,10 +97,8 @@ public:
         return s;
     }
     for (std::size_t i = 0; i < m_.scenes.size(); ++i) {
-      for (std::size_t k = 0; k < m_.scenes[i].nodes.size(); ++k) {
-        const std::string path = at(at("scenes", i) + ".nodes", k);
-        if (Status s = index(path, m_.scenes[i].nodes[k], m_.nodes.size(), "node"); !s)
-          return s;
+      if (Status s = scene(i); !s) {
+        return s;
       }
     }
     if (m_.defaultScene != -1) {
@@ -362,6 +361,25 @@ private:
       }
       for (const int w : walk) {
         state[w] = 2;
+      }
+    }
+    return {};
+  }
+
+  // A scene lists root nodes (each node belongs to at most one tree).
+  Status scene(std::size_t i) const {
+    const std::vector<int>& nodes = m_.scenes[i].nodes;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const std::string path = at(at("scenes", i) + ".nodes", k);
+      if (Status s = index(path, nodes[k], m_.nodes.size(), "node"); !s) {
+        return s;
+      }
+      for (std::size_t n = 0; n < m_.nodes.size(); ++n) {
+        const std::vector<int>& children = m_.nodes[n].children;
+        if (std::find(children.begin(), children.end(), nodes[k]) != children.end()) {
+          return fail(path, "node " + std::to_string(nodes[k]) + " is a child of node " +
+                                std::to_string(n) + "; a scene lists root nodes");
+        }
       }
     }
     return {};

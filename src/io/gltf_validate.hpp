@@ -18,6 +18,7 @@
 // - counts: sampler output count = input count (x3 for CUBICSPLINE, x the morph target count for
 //   weights), at least one key, each (node, path) animated at most once per animation;
 // - the node hierarchy: no node that is its own child, has two parents or lies on a cycle;
+//   scenes list root nodes only;
 // - node TRS / matrix: right lengths, finite values, a non-zero rotation quaternion.
 // Not checked here (needs the data, see io/gltf_sampler.hpp): key times increasing and finite
 // sampler values.

@@ -208,6 +208,25 @@ TEST(GltfReader, BinaryContainerReadsTheSameClip) {
   }
 }
 
+TEST(GltfReader, ContainerIsToldByTheBytesNotTheName) {
+  const MotionFile file = load(testData("gltf/good/glb_named_gltf.gltf"));
+  ASSERT_NE(file.gltf, nullptr);
+  EXPECT_TRUE(file.gltf->binary);
+  EXPECT_EQ(file.format, MotionFormat::glb);
+  EXPECT_EQ(file.clips.size(), 1U);
+}
+
+TEST(GltfReader, SingleKeyGivesOneFrameAtThatTime) {
+  const MotionFile file = load(testData("gltf/good/single_key.gltf"));
+  ASSERT_EQ(file.clips.size(), 1U);
+  const Clip& clip = file.clips[0];
+  ASSERT_EQ(clip.frameCount(), 1);
+  EXPECT_DOUBLE_EQ(clip.start_time_s, 0.25);
+  expectVec3(clip.local(0, 0).translation, {1, 2, 3});
+  EXPECT_EQ(file.notes[0],
+            "animations[0] 'pose': no two keys to learn a rate from; sampled at 30 fps");
+}
+
 TEST(GltfReader, CubicSplineUsesTangentsScaledByTheKeyInterval) {
   const MotionFile file = load(testData("gltf/good/cubic.gltf"));
   ASSERT_EQ(file.clips.size(), 1U);

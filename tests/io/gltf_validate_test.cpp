@@ -87,6 +87,10 @@ const BrokenFile kBrokenFiles[] = {
                                  "folder"},
     {"uri_absolute.gltf",
      "uri_absolute.gltf: buffers[0].uri: '/etc/hostname' points outside the input's folder"},
+    {"scene_lists_child.gltf", "scene_lists_child.gltf: scenes[0].nodes[1]: node 1 is a child of "
+                               "node 0; a scene lists root nodes"},
+    {"json_named_glb.glb", "json_named_glb.glb: not a binary glTF file: expected 'glTF' in its "
+                           "first 4 bytes"},
     {"truncated.glb", "truncated.glb: truncated: the header says 696 bytes, the file has 100"},
     {"invalid_json.gltf",
      "invalid_json.gltf: invalid JSON: parse error at line 10, column 1: syntax error while "
