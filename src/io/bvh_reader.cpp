@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -25,6 +26,9 @@ constexpr long long kMaxChannelsPerJoint = 6;
 // The most joint transforms one clip may hold (670 MB, as for glTF): beyond that a file is
 // refused rather than exhausting memory.
 constexpr unsigned long long kMaxTransforms = 1ULL << 24;
+// The largest file read into memory: at ~10 bytes per value, a clip at kMaxTransforms with six
+// channels per joint is about 1 GiB of text.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
 
 struct BvhJoint {
   std::string name; // empty for an End Site until the hierarchy is complete
@@ -464,7 +468,11 @@ Result<MotionFile> readBvh(const std::filesystem::path& path, const BvhReadOptio
     return Error{path.string(),
                  ec ? "cannot read the file: " + ec.message() : "expected a regular file"};
   }
-  const auto size = std::filesystem::file_size(path, ec);
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) {
+    return Error{path.string(), "expected a BVH file of at most " + std::to_string(kMaxFileBytes) +
+                                    " bytes, found " + std::to_string(size)};
+  }
   std::ifstream in(path, std::ios::binary);
   std::string text(ec ? 0 : size, '\0');
   if (ec || !in.read(text.data(), static_cast<std::streamsize>(text.size()))) {

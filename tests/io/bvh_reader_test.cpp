@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <limits>
 #include <vector>
 
@@ -122,6 +124,20 @@ TEST(BvhReader, RefusesAClipBeyondTheTransformLimit) {
   ASSERT_FALSE(file.ok());
   EXPECT_EQ(file.error().message(), "wide.bvh:1208:9: expected at most 16777216 joint transforms "
                                     "in the clip, found 60000 frames of 301 joints");
+}
+
+TEST(BvhReader, RefusesAFileTooLargeToHold) {
+  // A sparse file: 1 GiB + 1 byte long without taking disk space; it is refused unread.
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "emotionize_bvh_reader_huge.bvh";
+  std::filesystem::remove(path);
+  std::ofstream(path).put('H');
+  std::filesystem::resize_file(path, (std::uintmax_t{1} << 30) + 1);
+  const Result<MotionFile> file = readBvh(path, {});
+  std::filesystem::remove(path);
+  ASSERT_FALSE(file.ok());
+  EXPECT_EQ(file.error().message(),
+            path.string() + ": expected a BVH file of at most 1073741824 bytes, found 1073741825");
 }
 
 TEST(BvhReader, ScaleOptionOverridesDetection) {
