@@ -95,14 +95,22 @@ const auto bufferViewRefs = [](tg::Model& model, auto&& visit) {
   forEachBufferViewRef(model, visit);
 };
 
-bool holdsIndicesInExtensions(const tg::Model& model) {
-  static const std::array<const char*, 4> kExtensions = {
-      "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_meshopt_compression",
-      "EXT_mesh_gpu_instancing"};
+template <size_t N>
+bool usesAny(const tg::Model& model, const std::array<const char*, N>& extensions) {
   return std::any_of(
-      model.extensionsUsed.begin(), model.extensionsUsed.end(), [](const std::string& used) {
-        return std::find(kExtensions.begin(), kExtensions.end(), used) != kExtensions.end();
+      model.extensionsUsed.begin(), model.extensionsUsed.end(), [&](const std::string& used) {
+        return std::find(extensions.begin(), extensions.end(), used) != extensions.end();
       });
+}
+
+// Extensions whose objects hold accessor or buffer view indices, which renumbering would break.
+bool holdsIndicesInExtensions(const tg::Model& model) {
+  return usesAny(model, std::array{"KHR_draco_mesh_compression", "EXT_mesh_gpu_instancing"});
+}
+
+// Extensions whose data lives in buffers that no buffer view covers, which packing would lose.
+bool holdsDataOutsideViews(const tg::Model& model) {
+  return usesAny(model, std::array{"EXT_meshopt_compression", "KHR_meshopt_compression"});
 }
 
 // The source animation clip `name` came from: by name, else by the reader's "animation<k>".
@@ -294,6 +302,11 @@ Status packBuffers(tg::Model& model, GltfBuffer& buffer) {
 Result<std::vector<tg::Animation>> rewriteSourceDocument(const GltfSource& source,
                                                          const std::vector<Clip>& clips,
                                                          GltfBuffer& buffer) {
+  if (holdsDataOutsideViews(source.model)) {
+    return Error{"extensionsUsed", "meshopt-compressed documents are not supported (their "
+                                   "compressed buffers cannot be repacked); decompress first, "
+                                   "for example with gltfpack -noq"};
+  }
   tg::Model& model = buffer.model();
   model = source.model;
   const std::vector<tg::Animation> replaced = std::move(model.animations);

@@ -12,7 +12,8 @@
 // - drops the accessors that only the dropped channels used, and the buffer views that only
 //   those accessors used, renumbering every reference (meshes, morph targets, skins, sparse
 //   accessors, images, kept channels). Documents that use extensions holding accessor or buffer
-//   view indices (Draco, meshopt, GPU instancing) keep the old data instead, unused;
+//   view indices (Draco, GPU instancing) keep the old data instead, unused; meshopt-compressed
+//   documents (data in buffers no view covers) are refused;
 // - packs every remaining buffer view into `buffer` (each keeps its offset modulo 4, so the
 //   accessors inside stay aligned), and moves each image's encoded bytes, when the reader kept
 //   them (Image::image with as_is, as the reader's no-op image loader stores them), into a

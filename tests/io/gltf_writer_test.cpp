@@ -395,6 +395,16 @@ TEST(GltfWriter, ImageBytesSurviveInABufferView) {
   EXPECT_EQ(std::vector<unsigned char>(begin, begin + view.byteLength), image.image);
 }
 
+TEST(GltfWriter, MeshoptCompressedSourceIsRefused) {
+  GltfSource source = sourceWithImage(tinygltf::Image{});
+  source.model.images.clear();
+  source.model.extensionsUsed = {"EXT_meshopt_compression"};
+  Result<std::vector<unsigned char>> bytes = encodeGltf({oneBoneClip()}, &source, {});
+  ASSERT_FALSE(bytes.ok());
+  EXPECT_EQ(bytes.error().where, "extensionsUsed");
+  EXPECT_NE(bytes.error().what.find("meshopt"), std::string::npos);
+}
+
 TEST(GltfWriter, ImageWithoutBytesOrUriIsAnError) {
   tinygltf::Image image;
   image.mimeType = "image/jpeg";
