@@ -1,7 +1,7 @@
 #include "mapping/joint_mapper.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <span>
 
 #include "mapping/character_frame.hpp"
 #include "mapping/limb_roles.hpp"
@@ -174,8 +174,10 @@ Result<HumanoidMapping> mapHumanoid(const Clip& clip, const MappingOverrides& ov
 
   HumanoidMapping mapping;
   mapping.roles = roles;
+  // The rest pose when it stands upright, else whichever of the two stands at all.
   const std::optional<BodyAxes> restAxes = restProblem ? std::nullopt : bodyAxes(rest, roles);
-  const bool useRest = restAxes && restAxes->up.y > kUprightCosine;
+  const bool restUpright = restAxes && restAxes->up.y > kUprightCosine;
+  const bool useRest = restUpright || (firstProblem && restAxes);
   const RigView& pose = useRest ? rest : first;
   const std::optional<BodyAxes> axes = useRest ? restAxes : bodyAxes(first, roles);
   if (axes) {

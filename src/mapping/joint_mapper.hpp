@@ -19,7 +19,8 @@
 //   (or the reverse), names and structure choosing different limb joints, a forward direction
 //   that had to be guessed.
 // The character frame comes from the rest pose when that is an upright standing pose (up within
-// 30 degrees of +Y), else from the first frame.
+// 30 degrees of +Y), else from the first frame if it is a standing pose, else from the rest
+// pose if that one is.
 
 #include <map>
 #include <string>

@@ -381,6 +381,22 @@ TEST(JointMapper, MirroredRigWarnsThatLeftLiesOnTheRight) {
             "(the rig may be mirrored; check it or supply --map FILE.json)");
 }
 
+TEST(JointMapper, NamesThatDisagreeWithTheStructureWarn) {
+  Names names = mixamoNames();
+  // Names shifted one joint towards the body: the clavicle is called the upper arm.
+  names["leftShoulder"] = "LeftArm";
+  names["leftUpperArm"] = "LeftForeArm";
+  names["leftLowerArm"] = "LeftHand";
+  names["leftHand"] = "LeftWrist";
+  const Clip clip = humanoidClip(names);
+  const Result<HumanoidMapping> mapping = mapHumanoid(clip, {});
+  ASSERT_TRUE(mapping.ok()) << mapping.error().message();
+  EXPECT_EQ(jointName(clip, *mapping, Role::leftUpperArm), "LeftArm");
+  ASSERT_FALSE(mapping->warnings.empty());
+  EXPECT_EQ(mapping->warnings.front(),
+            "leftUpperArm: the name says 'LeftArm', the structure suggests 'LeftForeArm'");
+}
+
 TEST(JointMapper, OverridesWinAndAreMarkedUser) {
   const Names names = numberedNames(true);
   const Clip clip = humanoidClip(names);
