@@ -48,9 +48,9 @@ Error expected(const BvhLexer& lex, std::string_view token, const std::string& w
   return lex.errorAt(token.data(), "expected " + what + ", found " + describeToken(token));
 }
 
-std::string formatNumber(double value) {
+std::string formatNumber(double value, int digits = 4) {
   std::array<char, 32> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "%.4g", value);
+  std::snprintf(buffer.data(), buffer.size(), "%.*g", digits, value);
   return buffer.data();
 }
 
@@ -312,6 +312,7 @@ struct MotionHeader {
   long long frame_count = 0;
   int frames_line = 0;
   double fps = 30.0;
+  double frame_time_s = 1.0 / 30.0;
 };
 
 // "Frames: N" and "Frame Time: T", after MOTION. N must fit in the text that follows.
@@ -363,6 +364,7 @@ Result<MotionHeader> parseMotionHeader(BvhLexer& lex, const BvhHierarchy& hierar
     return lex.errorAt(timeStart, "expected a positive frame time in seconds, found " +
                                       formatNumber(*frameTime));
   }
+  header.frame_time_s = *frameTime;
   header.fps = fpsFromFrameTime(*frameTime);
   return header;
 }
@@ -459,6 +461,11 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   file.format = MotionFormat::bvh;
   file.clips.push_back(std::move(clip));
   file.notes.push_back(units.note);
+  if (header->fps != 1.0 / header->frame_time_s) {
+    file.notes.push_back("frame time " + formatNumber(header->frame_time_s, 7) + " s is " +
+                         formatNumber(1.0 / header->frame_time_s, 7) + " fps; using " +
+                         formatNumber(header->fps) + " fps");
+  }
   return file;
 }
 

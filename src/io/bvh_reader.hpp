@@ -22,7 +22,8 @@
 // three ranges do not overlap). Files in any other unit (CMU's 0.45-inch units: 25.8; the FAIR
 // captures: 40 and 45; inches) match none, and are scaled to a nominal 1.7 m height, since a
 // plausible human is all later stages need. BvhReadOptions::scale_to_metres overrides the
-// detection. MotionFile::notes gets one sentence saying what was chosen and why.
+// detection. MotionFile::notes gets one sentence saying what was chosen and why, and one more
+// when the frame rate was rounded.
 //
 // Errors name "file:line:column" and what was expected: unknown keywords and channel names,
 // bad counts, non-numeric and non-finite values, frame lines with the wrong number of values,

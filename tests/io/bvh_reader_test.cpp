@@ -292,6 +292,8 @@ TEST(BvhReaderShared, BandaiWalkKnownValues) {
   ASSERT_GE(hips, 0);
   expectNear(clip.local(0, hips).translation, {-0.0171443F, 0.902704F, -4.07123F});
   EXPECT_EQ(file.notes[0], "centimetres detected (skeleton height 183.7 units); scaling by 0.01");
+  ASSERT_EQ(file.notes.size(), 2U);
+  EXPECT_EQ(file.notes[1], "frame time 0.0333333 s is 30.00003 fps; using 30 fps");
 }
 
 TEST(BvhReaderShared, CmuAndFairUnitsAreScaledToANominalHeight) {
