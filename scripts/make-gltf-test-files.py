@@ -231,6 +231,14 @@ def good_files():
     doc.animation("wiggle", [(0, "rotation", [0.0, 1.0], quat_y(0) + quat_y(45), "LINEAR", {})])
     write_json(out / "hierarchy.gltf", doc.gltf())
 
+    # Keys on no uniform grid (0, 0.1, 0.2037 s), x = 10 t: resampled at 10 fps.
+    doc = Doc()
+    hips = doc.node("hips")
+    keys = [0.0, 0.1, 0.2037]
+    doc.animation("uneven", [(hips, "translation", keys,
+                              [v for t in keys for v in (10 * t, 0, 0)], "LINEAR", {})])
+    write_json(out / "non_uniform.gltf", doc.gltf())
+
     # One key only: nothing to learn a rate from.
     doc = Doc()
     hips = doc.node("hips")

@@ -166,7 +166,8 @@ Rate chooseRate(const std::vector<SamplerTrack>& tracks, double start, const std
   const std::string spacing = "smallest key interval " + number(smallest) + " s";
   return {fps, onGrid ? label + ": " + spacing + "; sampled at " + number(fps) +
                             " fps, every key kept exactly"
-                      : label + ": " + spacing + ", keys not on a uniform grid; resampled at " +
+                      : label + ": " + spacing +
+                            ", not every key falls on a sampling grid; resampled at " +
                             number(fps) + " fps"};
 }
 

@@ -116,6 +116,18 @@ TEST(GltfReader, UniformKeysAtANonIntegerRateKeepTheirRate) {
   EXPECT_NE(file.notes[0].find("every key kept exactly"), std::string::npos) << file.notes[0];
 }
 
+TEST(GltfReader, KeysOnNoGridAreResampledAtTheFinestSpacing) {
+  const MotionFile file = load(testData("gltf/good/non_uniform.gltf"));
+  ASSERT_EQ(file.clips.size(), 1U);
+  const Clip& clip = file.clips[0];
+  EXPECT_DOUBLE_EQ(clip.fps, 10.0);
+  ASSERT_EQ(clip.frameCount(), 4); // 0 .. 0.3 s covers the last key at 0.2037 s
+  EXPECT_NEAR(clip.local(2, 0).translation.x, 2.0F, 1e-5F);   // x = 10 t between the keys
+  EXPECT_NEAR(clip.local(3, 0).translation.x, 2.037F, 1e-5F); // held after the last key
+  EXPECT_EQ(file.notes[0], "animations[0] 'uneven': smallest key interval 0.1 s, not every key "
+                           "falls on a sampling grid; resampled at 10 fps");
+}
+
 TEST(GltfReader, SharedTimesNotStartingAtZeroAreKept) {
   EMOTIONIZE_REQUIRE_SHARED("gltf/RiggedSimple/RiggedSimple.gltf");
   const MotionFile file = load(sharedData("gltf/RiggedSimple/RiggedSimple.gltf"));
