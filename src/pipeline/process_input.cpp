@@ -82,7 +82,7 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
       return Error{result.error().where, "emotion '" + emotion.name + "': " + result.error().what};
     }
     nlohmann::ordered_json section;
-    section["output"] = output.string();
+    section["output"] = output.filename().string(); // beside the report, so it can move
     for (const auto& [key, value] : result->report.items()) {
       section[key] = value;
     }
