@@ -479,6 +479,52 @@ INSTANTIATE_TEST_SUITE_P(
                       "bandai-namco/neutral-batch/dataset-2_walk-turn-right_normal_003.bvh",
                       "bandai-namco/neutral-batch/dataset-2_walk-turn-right_normal_004.bvh"));
 
+TEST(Constraints, HeelAndToeOrientationFollowTheSourceDuringContacts) {
+  const Walker w = makeWalker();
+  Clip output = perturb(w.clip);
+  // A modifier that pitched the feet and curled the toes.
+  for (int k = 0; k < output.frameCount(); ++k) {
+    for (const char* name : {"l_foot", "r_foot", "l_toes", "r_toes"}) {
+      Transform& t = output.local(k, output.skeleton.find(name));
+      t.rotation = glm::normalize(t.rotation * glm::angleAxis(-0.2F, glm::vec3(1, 0, 0)));
+    }
+  }
+  applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation, {});
+  for (const FootContact& c : w.segmentation.contacts) {
+    const bool left = c.side == Side::left;
+    const int foot = w.mapping.joint(left ? Role::leftFoot : Role::rightFoot);
+    const int toes = w.mapping.joint(left ? Role::leftToes : Role::rightToes);
+    for (int k = c.start_frame; k <= c.end_frame; ++k) {
+      const std::vector<Transform> held = modelPose(output, k);
+      const std::vector<Transform> source = modelPose(w.clip, k);
+      EXPECT_LT(glm::degrees(angleBetween(held[foot].rotation, source[foot].rotation)), 0.1F);
+      EXPECT_LT(glm::length(held[toes].translation - source[toes].translation), 1e-3F);
+    }
+  }
+}
+
+TEST(Constraints, OrientationOnlyTargetTurnsTheHandAlone) {
+  const Walker w = makeWalker();
+  Clip output = perturb(w.clip);
+  const int hand = w.mapping.joint(Role::leftHand);
+  const int forearm = w.mapping.joint(Role::leftLowerArm);
+  for (int k = 0; k < output.frameCount(); ++k) {
+    Transform& t = output.local(k, hand);
+    t.rotation = glm::normalize(t.rotation * glm::angleAxis(0.6F, glm::vec3(0, 1, 0)));
+  }
+  const Clip before = output;
+  const ConstraintResult result =
+      applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation,
+                       {{Role::leftHand, 0.5, false, true}});
+  const auto& held = result.report["effector_targets"][0];
+  EXPECT_EQ(held["output_frame"].get<int>(), 15);
+  EXPECT_GT(held["orientation_error_deg"]["before"].get<double>(), 30.0);
+  EXPECT_LT(held["orientation_error_deg"]["after"].get<double>(), 0.1);
+  EXPECT_EQ(output.local(15, forearm).rotation, before.local(15, forearm).rotation);
+  // Outside the hold window nothing changed.
+  EXPECT_EQ(output.local(25, hand).rotation, before.local(25, hand).rotation);
+}
+
 TEST(Constraints, BadContactsAreReportedNotHeld) {
   Walker w = makeWalker();
   const Clip before = perturb(w.clip);
