@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include "emotion/measure.hpp"
+#include "modify/synthetic_humanoid.hpp"
+
+namespace emotionize {
+namespace {
+
+using test::onePeriod;
+using test::syntheticHumanoid;
+
+// Only the right arm and the torso mapped, so category B is the swinging upper arm alone.
+HumanoidMapping armOnly(const HumanoidMapping& full) {
+  HumanoidMapping m;
+  m.frame = full.frame;
+  for (const Role role : {Role::hips, Role::spine, Role::chest, Role::upperChest, Role::neck,
+                          Role::head, Role::rightUpperArm, Role::rightHand}) {
+    m.roles[static_cast<int>(role)] = full.roles[static_cast<int>(role)];
+  }
+  return m;
+}
+
+TEST(Measure, KnownAmplitudesAnglesAndDuration) {
+  auto h = syntheticHumanoid(20.0F);
+  const int head = h.mapping.joint(Role::head);
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    h.clip.local(k, head).rotation = test::aboutX(15.0F); // head bent 15 degrees forward
+  }
+  const ClipMeasurements m = measureClip(h.clip, armOnly(h.mapping), onePeriod(h.clip));
+  EXPECT_DOUBLE_EQ(m.duration_s, 2.0);
+  // A swing of ±20 degrees: the path-weighted mean distance from its centre is half of 20.
+  EXPECT_NEAR(m.range_amplitude_deg[static_cast<int>(RangeCategory::B)], 10.0, 0.2);
+  EXPECT_EQ(m.range_amplitude_deg[static_cast<int>(RangeCategory::A)], 0.0); // none mapped
+  // The hips bob by ±2 cm: half of that on average (sampled 15 frames per bob: 2% coarse).
+  EXPECT_NEAR(m.bounce_amplitude_m, 0.01, 5e-4);
+  EXPECT_NEAR(m.head_pitch_deg, 15.0, 1e-3);
+  EXPECT_NEAR(m.head_roll_deg, 0.0, 1e-3);
+  EXPECT_NEAR(m.spine_pitch_deg, 0.0, 1e-3);
+  EXPECT_GT(m.effector_speed_mps, 0.1);
+}
+
+TEST(Measure, ComparisonGivesRatiosAndChanges) {
+  ClipMeasurements before;
+  before.duration_s = 2.0;
+  before.effector_speed_mps = 1.0;
+  before.range_amplitude_deg = {10.0, 0.0, 4.0};
+  before.head_pitch_deg = 5.0;
+  ClipMeasurements after = before;
+  after.duration_s = 3.0;
+  after.range_amplitude_deg = {12.0, 1.0, 4.0};
+  after.head_pitch_deg = 17.5;
+  const auto json = compareMeasurements(before, after);
+  EXPECT_DOUBLE_EQ(json["tempo"]["ratio"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(json["range"]["A"]["ratio"].get<double>(), 1.2);
+  EXPECT_TRUE(json["range"]["B"]["ratio"].is_null()); // nothing to compare against
+  EXPECT_DOUBLE_EQ(json["posture"]["head_pitch_deg"]["change"].get<double>(), 12.5);
+}
+
+} // namespace
+} // namespace emotionize
