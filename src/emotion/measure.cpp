@@ -10,13 +10,14 @@
 namespace emotionize {
 namespace {
 
-// Weights of frames start..end by the path they cover (half the step on each side): sums
-// weighted so do not change when a time warp lingers in one part of a period.
-std::vector<double> pathWeights(const std::vector<double>& steps, int start, int end) {
-  std::vector<double> weight(static_cast<size_t>(end - start + 1), 0.0);
-  for (int k = start; k < end; ++k) {
-    weight[k - start] += 0.5 * steps[k];
-    weight[k + 1 - start] += 0.5 * steps[k];
+// Weights of frames start..end by the path they cover (half the step on each side, steps[i]
+// from frame start + i to the next): sums weighted so do not change when a time warp lingers
+// in one part of a period.
+std::vector<double> pathWeights(const std::vector<double>& steps) {
+  std::vector<double> weight(steps.size() + 1, 0.0);
+  for (size_t i = 0; i < steps.size(); ++i) {
+    weight[i] += 0.5 * steps[i];
+    weight[i + 1] += 0.5 * steps[i];
   }
   return weight;
 }
@@ -24,11 +25,11 @@ std::vector<double> pathWeights(const std::vector<double>& steps, int start, int
 // Path-weighted mean angle (degrees) of `joint`'s local rotation from its path-weighted mean
 // over frames start..end.
 double rotationAmplitude(const Clip& clip, int joint, int start, int end) {
-  std::vector<double> steps(static_cast<size_t>(clip.frameCount()), 0.0);
+  std::vector<double> steps;
   for (int k = start; k < end; ++k) {
-    steps[k] = angleBetween(clip.local(k, joint).rotation, clip.local(k + 1, joint).rotation);
+    steps.push_back(angleBetween(clip.local(k, joint).rotation, clip.local(k + 1, joint).rotation));
   }
-  const std::vector<double> weight = pathWeights(steps, start, end);
+  const std::vector<double> weight = pathWeights(steps);
   glm::dvec4 sum(0.0);
   double total = 0.0;
   for (int k = start; k <= end; ++k) {
@@ -51,11 +52,11 @@ double rotationAmplitude(const Clip& clip, int joint, int start, int end) {
 
 // The same for a scalar track (metres).
 double scalarAmplitude(const std::vector<double>& value, int start, int end) {
-  std::vector<double> steps(value.size(), 0.0);
+  std::vector<double> steps;
   for (int k = start; k < end; ++k) {
-    steps[k] = std::abs(value[k + 1] - value[k]);
+    steps.push_back(std::abs(value[k + 1] - value[k]));
   }
-  const std::vector<double> weight = pathWeights(steps, start, end);
+  const std::vector<double> weight = pathWeights(steps);
   double mean = 0.0;
   double total = 0.0;
   for (int k = start; k <= end; ++k) {
