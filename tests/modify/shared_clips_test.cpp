@@ -85,6 +85,13 @@ void checkClip(const std::string& relative, double rangeTolerance) {
     const std::string where = relative + " " + name + ": ";
     const auto& measured = result->report["measured"];
     EXPECT_FALSE(result->clip.validate().has_value()) << where << *result->clip.validate();
+    ChainOptions exaggerated;
+    exaggerated.intensity = 2.0;
+    const auto strong = applyEmotion(in.clip, in.mapping, in.segmentation, *profile, exaggerated);
+    ASSERT_TRUE(strong.ok()) << strong.error().message();
+    // validate() checks every value is finite, rotations unit and hemisphere-continuous.
+    EXPECT_FALSE(strong->clip.validate().has_value()) << where << *strong->clip.validate();
+    EXPECT_EQ(strong->clip.skeleton.names, in.clip.skeleton.names);
 
     const double durationRatio = askedDuration(in, profile->speed) / in.clip.duration();
     expectWithin(measured["tempo"]["ratio"].get<double>(), durationRatio, 0.1, 0.0,
