@@ -49,7 +49,7 @@ const unsigned char* viewData(const tinygltf::Model& model, int view, std::size_
   return model.buffers[bufferView.buffer].data.data() + bufferView.byteOffset + offset;
 }
 
-// Decodes `count` packed-or-strided elements starting at `data` into out[first...].
+// Decodes `count` elements, `stride` bytes apart from `data`, into out (components per element).
 void decodeElements(const unsigned char* data, std::size_t stride, std::size_t count,
                     const tinygltf::Accessor& accessor, int components, float* out) {
   const int size = componentSize(accessor.componentType);
