@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/logging.hpp"
 #include "io/atomic_file.hpp"
 #include "io/motion_reader.hpp"
 #include "mapping/joint_mapper.hpp"
@@ -61,6 +62,7 @@ void printTable(const HumanoidMapping& mapping, const Skeleton& skeleton) {
 }
 
 int runMap(const MapCommandOptions& options) {
+  setupLogging(LogFormat::text, Verbosity::normal);
   MappingOverrides overrides;
   if (!options.map_file.empty()) {
     Result<MappingOverrides> read = readMappingFile(options.map_file);
@@ -76,7 +78,7 @@ int runMap(const MapCommandOptions& options) {
     return kExitInputFailed;
   }
   for (const std::string& note : file->notes) {
-    spdlog::info("{}: {}", options.input.string(), note);
+    spdlog::debug("{}: {}", options.input.string(), note);
   }
   const Clip* clip = chooseClip(*file, options.clip);
   if (clip == nullptr) {
