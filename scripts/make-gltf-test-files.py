@@ -327,6 +327,7 @@ def broken_files():
     (out / "invalid_json.gltf").write_text(text[: text.index('"nodes"')] + '"nodes": [\n')
 
     (out / "json_named_glb.glb").write_text(text)
+    (out / "number_overflow.gltf").write_text(text.replace('"count": 3', '"count": 1e500', 1))
     mutate("scene_lists_child.gltf", set_in("scenes", 0, "nodes", [0, 1]))
 
     # The file uri_outside_folder.gltf points at: present, so only the fence keeps it out.

@@ -220,7 +220,7 @@ std::optional<Error> precheck(const std::vector<unsigned char>& bytes, bool bina
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(**text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) { // parse_error, or out_of_range for 1e500
     // what() starts with "[json.exception.parse_error.101] "; keep the readable part.
     std::string what = e.what();
     const std::size_t bracket = what.find("] ");
@@ -237,12 +237,20 @@ std::optional<Error> precheck(const std::vector<unsigned char>& bytes, bool bina
 
 Result<GltfDocument> loadGltfDocument(const fs::path& path) {
   const std::string file = path.filename().string();
+  std::error_code status;
+  if (fs::exists(path, status) && !fs::is_regular_file(path, status)) {
+    return Error{path.string(), "not a regular file"};
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return Error{path.string(), "cannot open the file"};
   }
-  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in),
-                                         std::istreambuf_iterator<char>()};
+  std::vector<unsigned char> bytes;
+  try {
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure& e) { // libstdc++ throws from underflow on read errors
+    return Error{path.string(), std::string("cannot read the file: ") + e.what()};
+  }
   if (in.bad()) {
     return Error{path.string(), "cannot read the file"};
   }

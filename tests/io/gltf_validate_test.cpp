@@ -87,6 +87,7 @@ const BrokenFile kBrokenFiles[] = {
                                  "folder"},
     {"uri_absolute.gltf",
      "uri_absolute.gltf: buffers[0].uri: '/etc/hostname' points outside the input's folder"},
+    {"number_overflow.gltf", "number_overflow.gltf: invalid JSON: number overflow parsing '1e500'"},
     {"scene_lists_child.gltf", "scene_lists_child.gltf: scenes[0].nodes[1]: node 1 is a child of "
                                "node 0; a scene lists root nodes"},
     {"json_named_glb.glb", "json_named_glb.glb: not a binary glTF file: expected 'glTF' in its "
@@ -168,6 +169,13 @@ TEST_F(FencedUris, BufferInsideTheFolderIsRead) {
   const Result<MotionFile> file = readGltf(inputWithUri("external.bin"));
   ASSERT_TRUE(file.ok()) << file.error().message();
   EXPECT_EQ(file->clips.size(), 1U);
+}
+
+TEST(GltfBroken, DirectoryIsNotReadAsAFile) {
+  const std::filesystem::path path = test::testData("gltf/good");
+  const Result<MotionFile> file = readGltf(path);
+  ASSERT_FALSE(file.ok());
+  EXPECT_EQ(file.error().message(), path.string() + ": not a regular file");
 }
 
 TEST(GltfBroken, MissingFileNamesItsPath) {
