@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -281,12 +282,16 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path) {
   std::string warn;
   const auto length = static_cast<unsigned int>(bytes.size());
   const std::string baseDir = fence.folder.string();
-  const bool loaded =
-      binary
-          ? loader.LoadBinaryFromMemory(&document.model, &err, &warn, bytes.data(), length, baseDir)
-          : loader.LoadASCIIFromString(&document.model, &err, &warn,
-                                       reinterpret_cast<const char*>(bytes.data()), length,
-                                       baseDir);
+  bool loaded = false;
+  try { // tinygltf reports through err, but its JSON library and allocations may still throw
+    loaded = binary ? loader.LoadBinaryFromMemory(&document.model, &err, &warn, bytes.data(),
+                                                  length, baseDir)
+                    : loader.LoadASCIIFromString(&document.model, &err, &warn,
+                                                 reinterpret_cast<const char*>(bytes.data()),
+                                                 length, baseDir);
+  } catch (const std::exception& e) {
+    return Error{file, std::string("tinygltf: ") + e.what()};
+  }
   if (!loaded || !err.empty()) {
     std::string what = oneLine(err.empty() ? warn : err);
     return Error{file, what.empty() ? "tinygltf could not parse the file" : "tinygltf: " + what};
