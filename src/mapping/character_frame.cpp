@@ -11,6 +11,10 @@ namespace emotionize {
 namespace {
 
 constexpr float kMaxSpineAngleDeg = 60.0F;
+// A head subtree reaching less than this fraction of the height above the head joint has no
+// crown joint; the head joint is then taken to sit at kHeadJointFraction of the stature.
+constexpr float kCrownMissing = 0.03F;
+constexpr float kHeadJointFraction = 0.9F;
 // Hands lower than this fraction of the leg length above the feet count as on the ground.
 constexpr float kGroundedHandFraction = 0.15F;
 
@@ -180,7 +184,13 @@ CharacterFrame measureFrame(const RigView& rig, const RoleAssignments& roles,
   frame.up = axes.up;
   frame.forward = axes.forward;
   frame.right = axes.right;
+  const float headJoint = glm::dot(rig.position(jointOf(roles, Role::head)), axes.up);
   frame.height_m = headHigh - feetLow;
+  // Without a joint above the head (BVH end sites at the head joint, glTF rigs whose head is a
+  // leaf) the crown is estimated: a standing human's head joint sits at ~90% of the stature.
+  if (headHigh - headJoint < kCrownMissing * frame.height_m) {
+    frame.height_m = (headJoint - feetLow) / kHeadJointFraction;
+  }
   return frame;
 }
 

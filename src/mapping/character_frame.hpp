@@ -10,7 +10,9 @@
 //   perpendicular to up (BodyAxes::forward_guessed).
 // Both use left and right alike, so the sides a mapper chose can be judged against them.
 // Height: top of the head's subtree (its end site when there is one) to the lowest point of the
-// feet and toes' subtrees, along up, in model units (metres).
+// feet and toes' subtrees, along up, in model units (metres). When nothing lies above the head
+// joint (an end site at the head joint, a leaf head), the crown is estimated from the head
+// joint's height above the floor (the head joint at 90% of the stature).
 
 #include <optional>
 #include <string>

@@ -360,6 +360,15 @@ TEST(JointMapper, CharacterFrameOfATPoseFacingPlusZ) {
   EXPECT_NEAR(frame.height_m, 1.78F, 5e-3F);
 }
 
+TEST(JointMapper, HeightWithoutACrownJointIsEstimatedFromTheHeadJoint) {
+  Names names = numberedNames(false);
+  ASSERT_EQ(names.count("headEnd"), 0U);
+  const Result<HumanoidMapping> mapping = mapHumanoid(humanoidClip(names), {});
+  ASSERT_TRUE(mapping.ok()) << mapping.error().message();
+  // Head joint 1.6 m, toes 0.02 m: (1.6 - 0.02) / 0.9.
+  EXPECT_NEAR(mapping->frame.height_m, 1.7556F, 5e-3F);
+}
+
 TEST(JointMapper, MirroredRigWarnsThatLeftLiesOnTheRight) {
   const Clip clip =
       humanoidClip(sidedNames({{"hips", "Hips"}, {"spine", "Spine"}, {"head", "Head"}},
