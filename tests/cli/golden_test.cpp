@@ -81,20 +81,22 @@ Json digestOf(const MotionFile& file) {
 
 // Replaces the machine-specific folders in every string with placeholders.
 void relativizePaths(Json& json, const std::string& samples, const std::string& out) {
-  if (json.is_string()) {
-    std::string text = json.get<std::string>();
-    for (const auto& [prefix, name] : {std::pair{samples, "<samples>"}, std::pair{out, "<out>"}}) {
-      if (text.rfind(prefix, 0) == 0) {
-        text = name + text.substr(prefix.size());
-      }
-    }
-    json = text;
-  }
-  for (auto& child : json) {
-    if (json.is_structured()) {
+  if (json.is_structured()) {
+    for (auto& child : json) {
       relativizePaths(child, samples, out);
     }
+    return;
   }
+  if (!json.is_string()) {
+    return;
+  }
+  std::string text = json.get<std::string>();
+  for (const auto& [prefix, name] : {std::pair{samples, "<samples>"}, std::pair{out, "<out>"}}) {
+    if (text.rfind(prefix, 0) == 0) {
+      text = name + text.substr(prefix.size());
+    }
+  }
+  json = text;
 }
 
 // Appends one line per difference beyond the tolerances, with its JSON path.
