@@ -1,7 +1,9 @@
 // The batch: the 40 neutral Bandai Namco clips plus three broken files, three emotions,
 // two jobs. Every good clip gets its three variants and its report, the three failures are
-// named in the summary, and the exit code is 2. Slow (about a minute): labelled "slow"
-// (tests/CMakeLists.txt labels every *_slow_test), so `ctest -LE slow` leaves it out.
+// named in the summary, and the exit code is 2. It reads 40 real captures and writes 160
+// files (about 2 s on the 2-core CI machine in a release build, far longer under sanitizers),
+// so it is labelled "slow" (tests/CMakeLists.txt labels every *_slow_test): `ctest -LE slow`
+// leaves it out.
 
 #include <filesystem>
 #include <string>
