@@ -5,8 +5,8 @@
 // - digest: joint translations within 1e-4 m, rotation quaternion components within 1e-4
 //   (about 0.01 degrees); fps and frame counts exact; joint and clip names exact.
 // - report: numbers within 1e-4 absolute + 1e-4 relative; strings, keys (and their order),
-//   booleans and array lengths exact. Paths are written relative: "<samples>/walk.bvh",
-//   "<out>/walk.sad.glb".
+//   booleans and array lengths exact. The input path is written as "<samples>/walk.bvh"
+//   (outputs are already named relative to the report).
 // After an intended change, scripts/update-golden rewrites the files (this test with
 // EMOTIONIZE_UPDATE_GOLDEN=1); they are pretty JSON with one value per line, so the diff shows
 // what moved.
