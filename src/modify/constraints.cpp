@@ -5,7 +5,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/pose.hpp"
 #include "modify/effector_targets.hpp"
 #include "modify/foot_drift.hpp"
 #include "modify/foot_lock.hpp"
@@ -95,6 +94,12 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
   float correction = 0.0F;
   float pelvisDrop = 0.0F;
   const int hips = mapping.joint(Role::hips);
+  std::vector<glm::vec3> hipsBefore;
+  std::vector<glm::vec3> hipsAfter;
+  if (hips >= 0) {
+    hipsBefore = jointTrack(before, hips, out.first, out.last);
+    hipsAfter = jointTrack(after, hips, out.first, out.last);
+  }
   for (int k = std::max(0, out.first - blendFrames);
        k <= std::min(after.frameCount() - 1, out.last + blendFrames); ++k) {
     for (const int joint : {leg.chain.upper, leg.chain.lower}) {
@@ -102,8 +107,8 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
                                                      after.local(k, joint).rotation));
     }
     if (hips >= 0 && k >= out.first && k <= out.last) {
-      const float drop = glm::dot(
-          modelPose(before, k)[hips].translation - modelPose(after, k)[hips].translation, up);
+      const size_t i = static_cast<size_t>(k - out.first);
+      const float drop = glm::dot(hipsBefore[i] - hipsAfter[i], up);
       pelvisDrop = std::max(pelvisDrop, drop);
     }
   }
