@@ -43,6 +43,7 @@ emotionize_module(mapping core)
 emotionize_module(segment mapping)
 emotionize_module(emotion segment)
 emotionize_module(modify emotion)
+emotionize_module(analysis io modify)
 emotionize_module(pipeline io modify)
 target_link_libraries(emotionize_pipeline PUBLIC spdlog::spdlog)
 
@@ -50,7 +51,8 @@ add_executable(emotionize src/cli/main.cpp)
 file(GLOB EMOTIONIZE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM EMOTIONIZE_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp")
 target_sources(emotionize PRIVATE ${EMOTIONIZE_CLI_SOURCES})
-target_link_libraries(emotionize PRIVATE emotionize_pipeline CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(emotionize PRIVATE emotionize_pipeline emotionize_analysis CLI11::CLI11
+  spdlog::spdlog)
 
 # Prints emotions/REFERENCE.md (every emotion profile key) from the profile schema.
 add_executable(emotionize-profile-reference src/emotion/reference_tool/main.cpp)

@@ -23,5 +23,7 @@ CommandAction addConvertCommand(CLI::App& app);
 Subcommand addMapCommand(CLI::App& app);
 // emotionize segment INPUT : prints the periods and writes the segmentation report.
 Subcommand addSegmentCommand(CLI::App& app);
+// emotionize analyze --neutral N --emotional E : measures paired takes, writes a profile.
+Subcommand addAnalyzeCommand(CLI::App& app);
 
 } // namespace emotionize

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   const CommandAction convert = addConvertCommand(app);
-  const std::vector<Subcommand> subcommands = {addMapCommand(app), addSegmentCommand(app)};
+  const std::vector<Subcommand> subcommands = {addMapCommand(app), addSegmentCommand(app),
+                                               addAnalyzeCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
