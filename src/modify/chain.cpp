@@ -1,6 +1,7 @@
 #include "modify/chain.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "emotion/measure.hpp"
 #include "modify/posture.hpp"
@@ -68,20 +69,11 @@ nlohmann::ordered_json periodReport(const Clip& source, const Segmentation& segm
   return periods;
 }
 
-} // namespace
-
-std::string_view domainName(Domain domain) {
-  switch (domain) {
-  case Domain::speed: return "speed";
-  case Domain::range: return "range";
-  case Domain::posture: return "posture";
-  }
-  return "speed";
-}
-
-Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
-                                   const Segmentation& segmentation, const EmotionProfile& profile,
-                                   const ChainOptions& options) {
+// `clipMeasurements` is null when the caller has not measured the input clip.
+Result<EmotionResult> runChain(const Clip& clip, const HumanoidMapping& mapping,
+                               const Segmentation& segmentation, const EmotionProfile& profile,
+                               const ChainOptions& options,
+                               const ClipMeasurements* clipMeasurements) {
   if (!(options.intensity >= 0.0 && options.intensity <= 2.0)) {
     return Error{"--intensity",
                  "expected a number in [0, 2], got " + std::to_string(options.intensity)};
@@ -112,7 +104,11 @@ Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapp
   result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);
   result.clip = resampleClip(work, result.warp);
 
-  const ClipMeasurements before = measureClip(clip, mapping, segmentation);
+  std::optional<ClipMeasurements> measuredHere;
+  if (clipMeasurements == nullptr) {
+    measuredHere = measureClip(clip, mapping, segmentation); // only once the clip is valid
+    clipMeasurements = &*measuredHere;
+  }
   const ClipMeasurements after =
       measureClip(result.clip, mapping, warpSegmentation(segmentation, result.warp));
   nlohmann::ordered_json domains = nlohmann::ordered_json::array();
@@ -130,8 +126,32 @@ Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapp
   report["duration_s"] = {{"before", rounded(clip.duration())},
                           {"after", rounded(result.clip.duration())}};
   report["periods"] = periodReport(clip, segmentation, result.warp, clip.start_time_s);
-  report["measured"] = compareMeasurements(before, after);
+  report["measured"] = compareMeasurements(*clipMeasurements, after);
   return result;
+}
+
+} // namespace
+
+std::string_view domainName(Domain domain) {
+  switch (domain) {
+  case Domain::speed: return "speed";
+  case Domain::range: return "range";
+  case Domain::posture: return "posture";
+  }
+  return "speed";
+}
+
+Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
+                                   const Segmentation& segmentation, const EmotionProfile& profile,
+                                   const ChainOptions& options) {
+  return runChain(clip, mapping, segmentation, profile, options, nullptr);
+}
+
+Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
+                                   const Segmentation& segmentation, const EmotionProfile& profile,
+                                   const ChainOptions& options,
+                                   const ClipMeasurements& clipMeasurements) {
+  return runChain(clip, mapping, segmentation, profile, options, &clipMeasurements);
 }
 
 } // namespace emotionize

@@ -20,6 +20,7 @@
 
 #include "core/clip.hpp"
 #include "core/result.hpp"
+#include "emotion/measure.hpp"
 #include "emotion/profile.hpp"
 #include "mapping/humanoid_mapping.hpp"
 #include "modify/time_warp.hpp"
@@ -49,5 +50,14 @@ struct EmotionResult {
                                                  const Segmentation& segmentation,
                                                  const EmotionProfile& profile,
                                                  const ChainOptions& options);
+
+// The same with the input clip's measurements already taken (measureClip(clip, mapping,
+// segmentation), emotion/measure.hpp): the measured report compares against them, so a caller
+// running several emotions over one clip measures the clip once.
+[[nodiscard]] Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
+                                                 const Segmentation& segmentation,
+                                                 const EmotionProfile& profile,
+                                                 const ChainOptions& options,
+                                                 const ClipMeasurements& clipMeasurements);
 
 } // namespace emotionize

@@ -1,11 +1,13 @@
 #include "pipeline/process_input.hpp"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include <spdlog/spdlog.h>
 
+#include "emotion/measure.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gltf_source.hpp"
 #include "mapping/mapping_json.hpp"
@@ -24,6 +26,9 @@ struct AnimationWork {
   const Clip* clip = nullptr;
   HumanoidMapping mapping;
   Segmentation segmentation;
+  // Measured once for every emotion; empty for a clip that fails validation, which
+  // applyEmotion then reports.
+  std::optional<ClipMeasurements> measured;
   const AnimationSettings* settings = nullptr; // from the character file, may be null
 };
 
@@ -65,6 +70,9 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
     segmentOptions.boundaries_s = work.settings->period_boundaries_s;
   }
   work.segmentation = segmentClip(clip, *mapping, segmentOptions);
+  if (!clip.validate()) {
+    work.measured = measureClip(clip, *mapping, work.segmentation);
+  }
   work.mapping = std::move(mapping.value());
   return work;
 }
@@ -76,8 +84,13 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
                                      std::vector<ReportAnimation>& sections) {
   std::vector<Clip> clips;
   for (std::size_t a = 0; a < work.size(); ++a) {
-    Result<EmotionResult> result = applyEmotion(*work[a].clip, work[a].mapping,
-                                                work[a].segmentation, emotion.profile, plan.chain);
+    const AnimationWork& animation = work[a];
+    Result<EmotionResult> result =
+        animation.measured
+            ? applyEmotion(*animation.clip, animation.mapping, animation.segmentation,
+                           emotion.profile, plan.chain, *animation.measured)
+            : applyEmotion(*animation.clip, animation.mapping, animation.segmentation,
+                           emotion.profile, plan.chain);
     if (!result) {
       return Error{result.error().where, "emotion '" + emotion.name + "': " + result.error().what};
     }
