@@ -14,6 +14,18 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
   }
 }
 
+Transform jointModel(const Skeleton& skeleton, std::span<const Transform> local, int joint) {
+  std::vector<int> ancestry; // joint first, root last
+  for (int j = joint; j >= 0; j = skeleton.parents[j]) {
+    ancestry.push_back(j);
+  }
+  Transform model = local[ancestry.back()];
+  for (auto it = ancestry.rbegin() + 1; it != ancestry.rend(); ++it) {
+    model = model * local[*it];
+  }
+  return model;
+}
+
 std::span<const Transform> framePose(const Clip& clip, int frame) {
   return {clip.frames.data() + static_cast<size_t>(frame) * clip.jointCount(),
           static_cast<size_t>(clip.jointCount())};

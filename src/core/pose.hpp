@@ -15,6 +15,12 @@ namespace emotionize {
 void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
                   std::vector<Transform>& model);
 
+// Model-space transform of one joint: composes only its ancestors, with the same products in
+// the same order as localToModel, so it equals localToModel(...)[joint] exactly at the cost of
+// the joint's depth instead of the whole skeleton.
+[[nodiscard]] Transform jointModel(const Skeleton& skeleton, std::span<const Transform> local,
+                                   int joint);
+
 // The local pose of one frame, as a view into the clip.
 [[nodiscard]] std::span<const Transform> framePose(const Clip& clip, int frame);
 

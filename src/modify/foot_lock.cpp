@@ -86,10 +86,15 @@ std::vector<Floors> sourceFloors(const Clip& source, const WarpedSource& warped,
       }
     }
   };
-  std::vector<Transform> model;
-  for (int k = 0; k < source.frameCount(); ++k) {
-    localToModel(source.skeleton, framePose(source, k), model);
-    lower(model);
+  for (size_t i = 0; i < legs.size(); ++i) {
+    for (const glm::vec3& p : jointTrack(source, legs[i].chain.end, 0, source.frameCount() - 1)) {
+      floors[i].foot = std::min(floors[i].foot, heightOf(p, up));
+    }
+    if (legs[i].toes >= 0) {
+      for (const glm::vec3& p : jointTrack(source, legs[i].toes, 0, source.frameCount() - 1)) {
+        floors[i].toes = std::min(floors[i].toes, heightOf(p, up));
+      }
+    }
   }
   for (const std::vector<Transform>& frame : warped.model) {
     lower(frame);
@@ -101,16 +106,15 @@ std::vector<Floors> sourceFloors(const Clip& source, const WarpedSource& warped,
 // source's floor.
 void keepAboveFloor(const Skeleton& skeleton, std::span<Transform> local, const LegChain& leg,
                     const Floors& floor, const glm::vec3& up) {
-  std::vector<Transform> model;
-  localToModel(skeleton, local, model);
-  float deficit = floor.foot - heightOf(model[leg.chain.end].translation, up);
+  const Transform foot = jointModel(skeleton, local, leg.chain.end);
+  float deficit = floor.foot - heightOf(foot.translation, up);
   if (leg.toes >= 0) {
-    deficit = std::max(deficit, floor.toes - heightOf(model[leg.toes].translation, up));
+    deficit = std::max(
+        deficit, floor.toes - heightOf(jointModel(skeleton, local, leg.toes).translation, up));
   }
   if (deficit > kFloorTolerance_m) {
-    reachWithChain(
-        skeleton, local, leg.chain,
-        {model[leg.chain.end].translation + deficit * up, model[leg.chain.end].rotation, 1.0F});
+    reachWithChain(skeleton, local, leg.chain,
+                   {foot.translation + deficit * up, foot.rotation, 1.0F});
   }
 }
 
