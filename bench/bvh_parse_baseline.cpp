@@ -2,7 +2,7 @@
 // namely read the file, find the motion numbers and write them out. It skips the hierarchy
 // (everything up to the "Frame Time:" line), parses every following number with
 // std::from_chars and writes them as raw 32-bit floats. No validation, no skeleton, no
-// transforms: bench/convert_vs_baseline.sh compares `emotionize` against this.
+// transforms: bench/run-benchmarks compares `emotionize` against this.
 //
 // Usage: bvh_parse_baseline INPUT.bvh OUTPUT.raw
 
