@@ -42,10 +42,12 @@ TEST(Library, NeutralIsTheIdentity) {
   }
 }
 
-TEST(Library, ShippedProfilesFollowTheThesisDirections) {
-  const auto sad = loadEmotion("sad");
-  const auto angry = loadEmotion("angry");
-  const auto happy = loadEmotion("happy");
+// The hand-set thesis-strength profiles (emotions/thesis/) encode the thesis's findings.
+TEST(Library, ThesisProfilesFollowTheThesisDirections) {
+  const std::filesystem::path thesis = shippedEmotionsDir() / "thesis";
+  const auto sad = loadEmotion((thesis / "sad.json").string());
+  const auto angry = loadEmotion((thesis / "angry.json").string());
+  const auto happy = loadEmotion((thesis / "happy.json").string());
   ASSERT_TRUE(sad.ok() && angry.ok() && happy.ok());
   EXPECT_LT(sad->speed.tempo_factor, 1.0);
   EXPECT_LT(sad->speed.acceleration_sharpness, 0.0);
@@ -58,6 +60,24 @@ TEST(Library, ShippedProfilesFollowTheThesisDirections) {
   EXPECT_GT(happy->speed.tempo_factor, 1.0);
   EXPECT_GT(happy->range.scale_A, std::max(happy->range.scale_B, happy->range.scale_C));
   EXPECT_LT(happy->posture[PostureGroup::head].pitch_deg, 0.0);
+}
+
+// The shipped profiles are calibrated on acted takes (scripts/calibrate); they keep what the
+// data shows clearly: sad much slower and smaller with the head bent far forward, angry faster
+// with bigger shoulder and thigh swings, happy with larger swings.
+TEST(Library, CalibratedProfilesKeepTheClearDirectionsOfTheData) {
+  const auto sad = loadEmotion("sad");
+  const auto angry = loadEmotion("angry");
+  const auto happy = loadEmotion("happy");
+  ASSERT_TRUE(sad.ok() && angry.ok() && happy.ok());
+  EXPECT_LT(sad->speed.tempo_factor, 0.9);
+  EXPECT_LT(sad->range.scale_B, 0.7);
+  EXPECT_GT(sad->posture[PostureGroup::head].pitch_deg, 10.0);
+  EXPECT_GT(angry->speed.tempo_factor, 1.2);
+  EXPECT_GT(angry->range.scale_B, 1.2);
+  EXPECT_GT(happy->range.scale_A, 1.2);
+  EXPECT_NE(sad->source.find("CC BY-NC 4.0"), std::string::npos);
+  EXPECT_NE(sad->source.find("arXiv:2306.08861"), std::string::npos);
 }
 
 TEST(Library, UnknownNameSuggestsAndListsTheShippedOnes) {

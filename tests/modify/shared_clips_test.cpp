@@ -1,6 +1,9 @@
-// The modifier chain on real motion capture: for every shipped emotion, the change the report
-// measures in each domain matches what the profile asked for, within 10% (or 0.5 degrees for
-// small posture offsets, where 10% is below the measurement's own noise).
+// The modifier chain on real motion capture: for every thesis-strength profile
+// (emotions/thesis/), the change the report measures in each domain matches what the profile
+// asked for, within 10% (or 0.5 degrees for small posture offsets, where 10% is below the
+// measurement's own noise). The shipped calibrated profiles ask for stronger changes, where
+// the range modifier's floor bends the response; they are fitted on the measured change, not
+// the asked one (analysis/calibration.hpp), so they are checked by the calibration tests.
 //
 // Known limit, measured: on gestures segmented into a few long, one-directional periods
 // (bye: raise 0-25, wave 25-80, lower 80-110; bow: 0-20, 20-108, 108-137) the period means
@@ -78,7 +81,8 @@ void expectWithin(double measured, double asked, double relative, double absolut
 void checkClip(const std::string& relative, double rangeTolerance) {
   const Loaded in = load(relative);
   for (const char* name : {"angry", "sad", "happy"}) {
-    const Result<EmotionProfile> profile = loadEmotion(name);
+    const Result<EmotionProfile> profile =
+        loadEmotion((shippedEmotionsDir() / "thesis" / (std::string(name) + ".json")).string());
     ASSERT_TRUE(profile.ok()) << profile.error().message();
     const auto result = applyEmotion(in.clip, in.mapping, in.segmentation, *profile, {});
     ASSERT_TRUE(result.ok()) << result.error().message();
