@@ -5,18 +5,6 @@
 
 namespace emotionize {
 
-Transform Transform::operator*(const Transform& child) const {
-  Transform out;
-  out.translation = apply(child.translation);
-  out.rotation = glm::normalize(rotation * child.rotation);
-  out.scale = scale * child.scale;
-  return out;
-}
-
-glm::vec3 Transform::apply(const glm::vec3& point) const {
-  return translation + rotation * (scale * point);
-}
-
 glm::mat4 Transform::matrix() const {
   glm::mat4 m = glm::mat4_cast(rotation);
   m[0] *= scale.x;
@@ -32,10 +20,6 @@ glm::quat quatFromXyzw(const std::array<float, 4>& xyzw) {
 
 std::array<float, 4> quatToXyzw(const glm::quat& q) {
   return {q.x, q.y, q.z, q.w};
-}
-
-glm::quat alignHemisphere(const glm::quat& q, const glm::quat& reference) {
-  return glm::dot(q, reference) < 0.0F ? -q : q;
 }
 
 Transform transformFromMatrix(const glm::mat4& m) {

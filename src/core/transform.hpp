@@ -27,12 +27,27 @@ struct Transform {
   [[nodiscard]] glm::mat4 matrix() const;
 };
 
+// Inline: forward kinematics runs these per joint and frame, many times per clip.
+inline Transform Transform::operator*(const Transform& child) const {
+  Transform out;
+  out.translation = apply(child.translation);
+  out.rotation = glm::normalize(rotation * child.rotation);
+  out.scale = scale * child.scale;
+  return out;
+}
+
+inline glm::vec3 Transform::apply(const glm::vec3& point) const {
+  return translation + rotation * (scale * point);
+}
+
 [[nodiscard]] glm::quat quatFromXyzw(const std::array<float, 4>& xyzw);
 [[nodiscard]] std::array<float, 4> quatToXyzw(const glm::quat& q);
 
 // q or -q, whichever lies in the same hemisphere as `reference` (dot >= 0), so that
 // interpolation between consecutive samples takes the short way.
-[[nodiscard]] glm::quat alignHemisphere(const glm::quat& q, const glm::quat& reference);
+[[nodiscard]] inline glm::quat alignHemisphere(const glm::quat& q, const glm::quat& reference) {
+  return glm::dot(q, reference) < 0.0F ? -q : q;
+}
 
 // Decomposes a TRS matrix (no shear). Rotation is normalized.
 [[nodiscard]] Transform transformFromMatrix(const glm::mat4& m);
