@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace emotionize {
 
@@ -48,6 +49,19 @@ std::vector<glm::vec3> modelPositions(const Clip& clip) {
     }
   }
   return positions;
+}
+
+float restPoseExtent(const Skeleton& skeleton) {
+  std::vector<Transform> model;
+  localToModel(skeleton, skeleton.rest, model);
+  glm::vec3 low(std::numeric_limits<float>::max());
+  glm::vec3 high(std::numeric_limits<float>::lowest());
+  for (const Transform& t : model) {
+    low = glm::min(low, t.translation);
+    high = glm::max(high, t.translation);
+  }
+  const glm::vec3 extent = high - low;
+  return std::max({extent.x, extent.y, extent.z});
 }
 
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out) {

@@ -30,6 +30,10 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
 // Model-space positions of every joint at every frame: positions[k * jointCount + j].
 [[nodiscard]] std::vector<glm::vec3> modelPositions(const Clip& clip);
 
+// Largest extent of the bounding box of the rest pose's joint positions, in the skeleton's
+// units: a size measure that does not assume which way the rest pose stands.
+[[nodiscard]] float restPoseExtent(const Skeleton& skeleton);
+
 // The local pose at `frame` (fractional, in frames since the clip's start), interpolating
 // between the neighbouring samples; clamped to the clip's range.
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out);

@@ -212,20 +212,6 @@ void nameEndSites(std::vector<BvhJoint>& joints) {
   }
 }
 
-// Largest extent of the bounding box of the rest pose's joint positions, in file units.
-double restHeight(const Skeleton& skeleton) {
-  std::vector<Transform> model;
-  localToModel(skeleton, skeleton.rest, model);
-  glm::vec3 low(std::numeric_limits<float>::max());
-  glm::vec3 high(std::numeric_limits<float>::lowest());
-  for (const Transform& t : model) {
-    low = glm::min(low, t.translation);
-    high = glm::max(high, t.translation);
-  }
-  const glm::vec3 extent = high - low;
-  return std::max({extent.x, extent.y, extent.z});
-}
-
 struct UnitChoice {
   double scale = 1.0;
   std::string note;
@@ -447,7 +433,7 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   clip.name = std::filesystem::path(displayName).stem().string();
   clip.fps = header->fps;
   clip.skeleton = buildSkeleton(hierarchy->joints);
-  const UnitChoice units = chooseUnits(restHeight(clip.skeleton), options);
+  const UnitChoice units = chooseUnits(restPoseExtent(clip.skeleton), options);
   for (Transform& rest : clip.skeleton.rest) {
     rest.translation *= static_cast<float>(units.scale);
   }

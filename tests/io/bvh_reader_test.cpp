@@ -26,20 +26,6 @@ MotionFile readOk(const std::filesystem::path& path, const BvhReadOptions& optio
   return std::move(file).value();
 }
 
-// Largest extent of the rest pose's bounding box, in metres (the reader's height measure).
-float restExtent(const Skeleton& skeleton) {
-  std::vector<Transform> model;
-  localToModel(skeleton, skeleton.rest, model);
-  glm::vec3 low(std::numeric_limits<float>::max());
-  glm::vec3 high(std::numeric_limits<float>::lowest());
-  for (const Transform& t : model) {
-    low = glm::min(low, t.translation);
-    high = glm::max(high, t.translation);
-  }
-  const glm::vec3 extent = high - low;
-  return std::max({extent.x, extent.y, extent.z});
-}
-
 void expectNear(const glm::vec3& actual, const glm::vec3& expected, float tolerance = 1e-5F) {
   EXPECT_NEAR(actual.x, expected.x, tolerance);
   EXPECT_NEAR(actual.y, expected.y, tolerance);
@@ -252,7 +238,7 @@ TEST(BvhReaderShared, EveryFileParsesValidatesAndHasAHumanHeight) {
     const Clip& clip = file.clips[0];
     const std::optional<std::string> problem = clip.validate();
     EXPECT_FALSE(problem.has_value()) << *problem;
-    const float height = restExtent(clip.skeleton);
+    const float height = restPoseExtent(clip.skeleton);
     EXPECT_GT(height, 1.2F) << file.notes[0];
     EXPECT_LT(height, 2.2F) << file.notes[0];
   }
@@ -301,13 +287,13 @@ TEST(BvhReaderShared, CmuAndFairUnitsAreScaledToANominalHeight) {
   const MotionFile cmu = readOk(sharedData("bvh/animated-drawings/cmu1_jumping_jacks.bvh"));
   ASSERT_EQ(cmu.clips.size(), 1U);
   EXPECT_EQ(cmu.clips[0].frameCount(), 125);
-  EXPECT_NEAR(restExtent(cmu.clips[0].skeleton), 1.7F, 1e-4F);
+  EXPECT_NEAR(restPoseExtent(cmu.clips[0].skeleton), 1.7F, 1e-4F);
   EXPECT_NE(cmu.notes[0].find("units not recognised"), std::string::npos) << cmu.notes[0];
   const MotionFile fair = readOk(sharedData("bvh/animated-drawings/fair1_wave_hello.bvh"));
   ASSERT_EQ(fair.clips.size(), 1U);
   EXPECT_EQ(fair.clips[0].frameCount(), 839);
   EXPECT_NEAR(fair.clips[0].fps, 1.0 / 0.008342, 1e-9);
-  EXPECT_NEAR(restExtent(fair.clips[0].skeleton), 1.7F, 1e-4F);
+  EXPECT_NEAR(restPoseExtent(fair.clips[0].skeleton), 1.7F, 1e-4F);
 }
 
 } // namespace
