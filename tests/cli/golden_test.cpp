@@ -5,8 +5,9 @@
 // - digest: joint translations within 1e-4 m, rotation quaternion components within 1e-4
 //   (about 0.01 degrees); fps and frame counts exact; joint and clip names exact.
 // - report: numbers within 1e-4 absolute + 1e-4 relative; strings, keys (and their order),
-//   booleans and array lengths exact. The input path is written as "<samples>/walk.bvh"
-//   (outputs are already named relative to the report).
+//   booleans and array lengths exact. Paths that depend on the checkout's place are written as
+//   "<samples>/walk.bvh" and "<emotions>/sad.json" (outputs are already named relative to the
+//   report).
 // After an intended change, scripts/update-golden rewrites the files (this test with
 // EMOTIONIZE_UPDATE_GOLDEN=1); they are pretty JSON with one value per line, so the diff shows
 // what moved.
@@ -17,6 +18,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -80,10 +83,12 @@ Json digestOf(const MotionFile& file) {
 }
 
 // Replaces the machine-specific folders in every string with placeholders.
-void relativizePaths(Json& json, const std::string& samples, const std::string& out) {
+using PathPrefixes = std::vector<std::pair<std::string, std::string>>; // prefix, placeholder
+
+void relativizePaths(Json& json, const PathPrefixes& prefixes) {
   if (json.is_structured()) {
     for (auto& child : json) {
-      relativizePaths(child, samples, out);
+      relativizePaths(child, prefixes);
     }
     return;
   }
@@ -91,7 +96,7 @@ void relativizePaths(Json& json, const std::string& samples, const std::string& 
     return;
   }
   std::string text = json.get<std::string>();
-  for (const auto& [prefix, name] : {std::pair{samples, "<samples>"}, std::pair{out, "<out>"}}) {
+  for (const auto& [prefix, name] : prefixes) {
     if (text.rfind(prefix, 0) == 0) {
       text = name + text.substr(prefix.size());
     }
@@ -194,7 +199,10 @@ TEST_F(GoldenTest, EverySampleWithEveryShippedEmotion) {
     const std::string stem = sample.stem().string();
     SCOPED_TRACE(sample.filename().string());
     Json report = Json::parse(readText(out / (stem + ".report.json")));
-    relativizePaths(report, (sourceDir() / "samples").string(), out.string());
+    // Paths that depend on where the checkout and the test's folder are.
+    relativizePaths(report, {{(sourceDir() / "samples").string(), "<samples>"},
+                             {out.string(), "<out>"},
+                             {(sourceDir() / "emotions").string(), "<emotions>"}});
     checkGolden(report, stem + ".report.json", 1e-4, 1e-4);
     for (const std::string& emotion : emotions) {
       const std::string extension = sample.extension() == ".gltf" ? "gltf" : "glb";
