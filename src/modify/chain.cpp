@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "emotion/measure.hpp"
+#include "emotion/profile_schema.hpp"
 #include "modify/posture.hpp"
 #include "modify/range.hpp"
 #include "modify/speed.hpp"
@@ -69,6 +70,31 @@ nlohmann::ordered_json periodReport(const Clip& source, const Segmentation& segm
   return periods;
 }
 
+// Every number of the schema at its identity value (1 for factors, 0 for offsets and
+// sharpness; an override set to 1 scales like none): the chain would change nothing.
+bool isIdentity(const EmotionProfile& profile) {
+  for (const ProfileKey& key : profileSchema()) {
+    if (key.kind != KeyKind::number) {
+      continue;
+    }
+    const double identity = key.rule == IntensityRule::power ? 1.0 : 0.0;
+    if (const std::optional<double> value = key.get(profile); value && *value != identity) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TimeWarp identityWarp(const Clip& clip) {
+  TimeWarp warp;
+  warp.output_fps = clip.fps;
+  warp.source_frame.resize(static_cast<size_t>(clip.frameCount()));
+  for (size_t k = 0; k < warp.source_frame.size(); ++k) {
+    warp.source_frame[k] = static_cast<double>(k);
+  }
+  return warp;
+}
+
 // `clipMeasurements` is null when the caller has not measured the input clip.
 Result<EmotionResult> runChain(const Clip& clip, const HumanoidMapping& mapping,
                                const Segmentation& segmentation, const EmotionProfile& profile,
@@ -91,26 +117,32 @@ Result<EmotionResult> runChain(const Clip& clip, const HumanoidMapping& mapping,
   const EmotionProfile scaled = scaleIntensity(profile, options.intensity);
   const auto runs = [&](Domain d) { return options.domains.contains(d); };
 
-  Clip work = clip;
-  if (runs(Domain::range)) {
-    applyRange(work, mapping, segmentation, scaled.range);
-  }
-  if (runs(Domain::posture)) {
-    applyPosture(work, mapping, scaled.posture);
-  }
   const double fps = options.output_fps > 0.0 ? options.output_fps : clip.fps;
-  const SpeedSettings speed = runs(Domain::speed) ? scaled.speed : SpeedSettings{};
-  EmotionResult result;
-  result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);
-  result.clip = resampleClip(work, result.warp);
-
   std::optional<ClipMeasurements> measuredHere;
   if (clipMeasurements == nullptr) {
     measuredHere = measureClip(clip, mapping, segmentation); // only once the clip is valid
     clipMeasurements = &*measuredHere;
   }
-  const ClipMeasurements after =
-      measureClip(result.clip, mapping, warpSegmentation(segmentation, result.warp));
+  EmotionResult result;
+  std::optional<ClipMeasurements> measuredAfter;
+  if (fps == clip.fps && isIdentity(scaled)) {
+    // Exact shortcut: the identity chain at the input's rate is the input itself.
+    result.clip = clip;
+    result.warp = identityWarp(clip);
+  } else {
+    Clip work = clip;
+    if (runs(Domain::range)) {
+      applyRange(work, mapping, segmentation, scaled.range);
+    }
+    if (runs(Domain::posture)) {
+      applyPosture(work, mapping, scaled.posture);
+    }
+    const SpeedSettings speed = runs(Domain::speed) ? scaled.speed : SpeedSettings{};
+    result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);
+    result.clip = resampleClip(work, result.warp);
+    measuredAfter = measureClip(result.clip, mapping, warpSegmentation(segmentation, result.warp));
+  }
+  const ClipMeasurements& after = measuredAfter ? *measuredAfter : *clipMeasurements;
   nlohmann::ordered_json domains = nlohmann::ordered_json::array();
   for (const Domain d : {Domain::range, Domain::posture, Domain::speed}) {
     if (runs(d)) {

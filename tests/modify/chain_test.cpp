@@ -46,6 +46,33 @@ TEST(Chain, NeutralProfileIsTheIdentity) {
   EXPECT_EQ(result->clip.frameCount(), h.clip.frameCount());
 }
 
+TEST(Chain, IdentityAtTheInputRateReturnsTheInputBitForBit) {
+  const auto h = syntheticHumanoid();
+  const Result<EmotionProfile> neutral = loadEmotion("neutral");
+  ASSERT_TRUE(neutral.ok()) << neutral.error().message();
+  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, *neutral, {});
+  ASSERT_TRUE(result.ok()) << result.error().message();
+  ASSERT_EQ(result->clip.frames.size(), h.clip.frames.size());
+  for (size_t i = 0; i < h.clip.frames.size(); ++i) {
+    ASSERT_TRUE(result->clip.frames[i].translation == h.clip.frames[i].translation &&
+                result->clip.frames[i].rotation == h.clip.frames[i].rotation &&
+                result->clip.frames[i].scale == h.clip.frames[i].scale)
+        << "transform " << i;
+  }
+  EXPECT_EQ(result->clip.fps, h.clip.fps);
+  EXPECT_EQ(result->warp.output_fps, h.clip.fps);
+  ASSERT_EQ(result->warp.outputFrameCount(), h.clip.frameCount());
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    EXPECT_EQ(result->warp.source_frame[static_cast<size_t>(k)], static_cast<double>(k));
+  }
+  // At another rate the identity profile still resamples.
+  ChainOptions options;
+  options.output_fps = 2.0 * h.clip.fps;
+  const auto faster = applyEmotion(h.clip, h.mapping, h.segmentation, *neutral, options);
+  ASSERT_TRUE(faster.ok()) << faster.error().message();
+  EXPECT_GT(faster->clip.frameCount(), h.clip.frameCount());
+}
+
 TEST(Chain, IntensityZeroIsTheIdentityForEveryShippedEmotion) {
   const auto h = syntheticHumanoid();
   for (const ShippedEmotion& shipped : listShippedEmotions()) {
