@@ -4,7 +4,7 @@
 # of work: put it in the folder that matches its job.
 function(emotionize_module name)
   file(GLOB sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cpp")
-  add_library(emotionize_${name} STATIC ${sources} "${PROJECT_SOURCE_DIR}/cmake/module_anchor.cpp")
+  add_library(emotionize_${name} STATIC ${sources})
   target_include_directories(emotionize_${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")
   foreach(dependency IN LISTS ARGN)
     target_link_libraries(emotionize_${name} PUBLIC emotionize_${dependency})

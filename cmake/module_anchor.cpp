@@ -1,1 +1,0 @@
-// Lets a module library build while its folder holds headers only.
