@@ -17,8 +17,7 @@ void measure(Take& take) {
   if (effector < 0) {
     return;
   }
-  const std::vector<glm::vec3> path =
-      bodyTrack(computeModelTracks(take.clip), take.mapping, effector);
+  const std::vector<glm::vec3> path = bodyTrack(take.clip, take.mapping, effector);
   for (const Period& period : take.segmentation.periods) {
     double length = 0.0;
     double peak = 0.0;

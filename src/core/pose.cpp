@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace emotionize {
 
@@ -10,6 +11,15 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
                   std::vector<Transform>& model) {
   model.resize(local.size());
   for (size_t i = 0; i < local.size(); ++i) {
+    const int parent = skeleton.parents[i];
+    model[i] = parent < 0 ? local[i] : model[parent] * local[i];
+  }
+}
+
+void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
+                  const JointSubset& subset, std::vector<Transform>& model) {
+  model.resize(local.size());
+  for (const int i : subset.joints()) {
     const int parent = skeleton.parents[i];
     model[i] = parent < 0 ? local[i] : model[parent] * local[i];
   }
@@ -39,13 +49,19 @@ std::vector<Transform> modelPose(const Clip& clip, int frame) {
 }
 
 std::vector<glm::vec3> modelPositions(const Clip& clip) {
+  std::vector<int> all(static_cast<size_t>(clip.jointCount()));
+  std::iota(all.begin(), all.end(), 0);
+  return modelPositions(clip, JointSubset(clip.skeleton, all));
+}
+
+std::vector<glm::vec3> modelPositions(const Clip& clip, const JointSubset& subset) {
   std::vector<glm::vec3> positions;
-  positions.reserve(clip.frames.size());
+  positions.reserve(static_cast<size_t>(clip.frameCount()) * subset.joints().size());
   std::vector<Transform> model;
   for (int k = 0; k < clip.frameCount(); ++k) {
-    localToModel(clip.skeleton, framePose(clip, k), model);
-    for (const Transform& t : model) {
-      positions.push_back(t.translation);
+    localToModel(clip.skeleton, framePose(clip, k), subset, model);
+    for (const int j : subset.joints()) {
+      positions.push_back(model[j].translation);
     }
   }
   return positions;

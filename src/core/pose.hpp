@@ -8,12 +8,19 @@
 #include <vector>
 
 #include "core/clip.hpp"
+#include "core/joint_subset.hpp"
 
 namespace emotionize {
 
 // model[i] = model[parent[i]] * local[i], in one forward pass (parents precede children).
 void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
                   std::vector<Transform>& model);
+
+// The same for the joints of `subset` only: model[j] for j in subset.joints() is exactly what
+// the whole-skeleton pass gives; the other entries are left as they were. `model` is resized to
+// local.size().
+void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
+                  const JointSubset& subset, std::vector<Transform>& model);
 
 // Model-space transform of one joint: composes only its ancestors, with the same products in
 // the same order as localToModel, so it equals localToModel(...)[joint] exactly at the cost of
@@ -29,6 +36,10 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
 
 // Model-space positions of every joint at every frame: positions[k * jointCount + j].
 [[nodiscard]] std::vector<glm::vec3> modelPositions(const Clip& clip);
+
+// Model-space positions of the subset's joints at every frame:
+// positions[k * subset.size() + subset.column(j)].
+[[nodiscard]] std::vector<glm::vec3> modelPositions(const Clip& clip, const JointSubset& subset);
 
 // Largest extent of the bounding box of the rest pose's joint positions, in the skeleton's
 // units: a size measure that does not assume which way the rest pose stands.

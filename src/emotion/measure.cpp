@@ -158,9 +158,11 @@ void measurePosture(const Clip& clip, const HumanoidMapping& mapping, const Segm
   std::vector<double> headRoll(frames, 0.0);
   std::vector<double> spinePitch(frames, 0.0);
   std::vector<double> spineRoll(frames, 0.0);
+  const std::vector<int> read = {head, neck, spineTop};
+  const JointSubset subset(clip.skeleton, read);
   std::vector<Transform> model;
   for (int k = 0; k < clip.frameCount(); ++k) {
-    localToModel(clip.skeleton, framePose(clip, k), model);
+    localToModel(clip.skeleton, framePose(clip, k), subset, model);
     const glm::dvec2 h = tilt(model[head].rotation * headAxis, axes[k]);
     headPitch[k] = h.x;
     headRoll[k] = h.y;
@@ -178,8 +180,8 @@ void measurePosture(const Clip& clip, const HumanoidMapping& mapping, const Segm
 
 void measureMotion(const Clip& clip, const HumanoidMapping& mapping, const Segmentation& seg,
                    ClipMeasurements& out) {
-  const ModelTracks tracks = computeModelTracks(clip);
   const int effector = mapping.joint(seg.main_effector);
+  const ModelTracks tracks = computeModelTracks(clip, bodyTrackJoints(mapping, effector));
   if (effector >= 0 && out.duration_s > 0.0) {
     const std::vector<glm::vec3> path = bodyTrack(tracks, mapping, effector);
     double length = 0.0;

@@ -20,7 +20,7 @@ std::vector<double> effectorSpeed(const Clip& clip, const HumanoidMapping& mappi
   if (effector < 0 || effector >= clip.jointCount() || clip.frameCount() < 2) {
     return {};
   }
-  const std::vector<glm::vec3> path = bodyTrack(computeModelTracks(clip), mapping, effector);
+  const std::vector<glm::vec3> path = bodyTrack(clip, mapping, effector);
   const int last = clip.frameCount() - 1;
   std::vector<double> speed(path.size());
   for (int k = 0; k <= last; ++k) {

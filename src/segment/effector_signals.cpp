@@ -1,6 +1,8 @@
 #include "segment/effector_signals.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/pose.hpp"
 
@@ -36,7 +38,25 @@ float headingCorrection(const ModelTracks& tracks, const CharacterFrame& frame,
   return -std::atan2(z, x);
 }
 
+// The upper end of the body centre's line: the neck, else the head, else the chest; or -1.
+int upperBodyJoint(const HumanoidMapping& mapping) {
+  for (const Role role : {Role::neck, Role::head, Role::upperChest, Role::chest}) {
+    if (mapping.has(role)) {
+      return mapping.joint(role);
+    }
+  }
+  return -1;
+}
+
 } // namespace
+
+glm::vec3 ModelTracks::at(int frame, int joint) const {
+  const int column = joints.column(joint);
+  if (column < 0) {
+    throw std::logic_error("joint " + std::to_string(joint) + " is not among the tracked joints");
+  }
+  return positions[static_cast<size_t>(frame) * joints.joints().size() + column];
+}
 
 std::vector<glm::vec3> ModelTracks::track(int joint) const {
   std::vector<glm::vec3> out;
@@ -47,8 +67,19 @@ std::vector<glm::vec3> ModelTracks::track(int joint) const {
   return out;
 }
 
-ModelTracks computeModelTracks(const Clip& clip) {
-  return {clip.jointCount(), clip.frameCount(), modelPositions(clip)};
+ModelTracks computeModelTracks(const Clip& clip, std::span<const int> joints) {
+  JointSubset subset(clip.skeleton, joints);
+  std::vector<glm::vec3> positions = modelPositions(clip, subset);
+  return {std::move(subset), clip.frameCount(), std::move(positions)};
+}
+
+std::vector<int> bodyTrackJoints(const HumanoidMapping& mapping, int joint) {
+  const std::pair<int, int> pair = headingPair(mapping);
+  return {joint, mapping.joint(Role::hips), pair.first, pair.second};
+}
+
+std::vector<int> bodyCentreJoints(const HumanoidMapping& mapping) {
+  return bodyTrackJoints(mapping, upperBodyJoint(mapping));
 }
 
 std::vector<glm::vec3> bodyTrack(const ModelTracks& tracks, const HumanoidMapping& mapping,
@@ -72,14 +103,12 @@ std::vector<glm::vec3> bodyTrack(const ModelTracks& tracks, const HumanoidMappin
   return out;
 }
 
+std::vector<glm::vec3> bodyTrack(const Clip& clip, const HumanoidMapping& mapping, int joint) {
+  return bodyTrack(computeModelTracks(clip, bodyTrackJoints(mapping, joint)), mapping, joint);
+}
+
 std::vector<glm::vec3> bodyCentreTrack(const ModelTracks& tracks, const HumanoidMapping& mapping) {
-  int upper = -1;
-  for (const Role role : {Role::neck, Role::head, Role::upperChest, Role::chest}) {
-    if (mapping.has(role)) {
-      upper = mapping.joint(role);
-      break;
-    }
-  }
+  const int upper = upperBodyJoint(mapping);
   if (upper < 0) {
     return std::vector<glm::vec3>(static_cast<size_t>(tracks.frame_count), glm::vec3(0.0F));
   }

@@ -13,29 +13,41 @@
 #include <glm/glm.hpp>
 
 #include "core/clip.hpp"
+#include "core/joint_subset.hpp"
 #include "mapping/humanoid_mapping.hpp"
 
 namespace emotionize {
 
-// Model-space positions of every joint at every frame, as from modelPositions(clip).
+// Model-space positions of some joints (and their ancestors) at every frame. Reading a joint
+// outside `joints` is a programming error and throws std::logic_error.
 struct ModelTracks {
-  int joint_count = 0;
+  JointSubset joints;
   int frame_count = 0;
-  std::vector<glm::vec3> positions; // positions[k * joint_count + j]
+  std::vector<glm::vec3> positions; // positions[k * joints.size() + joints.column(j)]
 
-  [[nodiscard]] glm::vec3 at(int frame, int joint) const {
-    return positions[static_cast<size_t>(frame) * joint_count + joint];
-  }
+  [[nodiscard]] glm::vec3 at(int frame, int joint) const;
   // The model-space trajectory of one joint.
   [[nodiscard]] std::vector<glm::vec3> track(int joint) const;
 };
 
-[[nodiscard]] ModelTracks computeModelTracks(const Clip& clip);
+// Tracks of `joints` (-1 entries, unmapped roles, are ignored), with bit-identical positions
+// to a whole-skeleton forward kinematics pass.
+[[nodiscard]] ModelTracks computeModelTracks(const Clip& clip, std::span<const int> joints);
+
+// The joints bodyTrack(tracks, mapping, joint) reads: `joint`, the hips and the heading pair.
+[[nodiscard]] std::vector<int> bodyTrackJoints(const HumanoidMapping& mapping, int joint);
+
+// The joints bodyCentreTrack reads.
+[[nodiscard]] std::vector<int> bodyCentreJoints(const HumanoidMapping& mapping);
 
 // The trajectory of `joint` in body space. An unmapped hips role gives model-space positions
 // expressed on the character axes.
 [[nodiscard]] std::vector<glm::vec3> bodyTrack(const ModelTracks& tracks,
                                                const HumanoidMapping& mapping, int joint);
+
+// The same, computing only the tracks it needs from `clip`.
+[[nodiscard]] std::vector<glm::vec3> bodyTrack(const Clip& clip, const HumanoidMapping& mapping,
+                                               int joint);
 
 // The body centre in body space: midway between the hips and the neck (or head, or chest),
 // the point that "outgoing" and "incoming" motion is measured from.

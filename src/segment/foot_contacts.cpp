@@ -114,6 +114,14 @@ ContactThresholds contactThresholds(float height_m, double fps) {
   return t;
 }
 
+std::vector<int> footContactJoints(const HumanoidMapping& mapping) {
+  std::vector<int> joints;
+  for (const Role role : {Role::leftFoot, Role::rightFoot, Role::leftToes, Role::rightToes}) {
+    joints.push_back(mapping.joint(role));
+  }
+  return joints;
+}
+
 std::vector<FootContact> findFootContacts(const ModelTracks& tracks, const HumanoidMapping& mapping,
                                           double fps, const ContactThresholds& thresholds) {
   if (tracks.frame_count == 0) {

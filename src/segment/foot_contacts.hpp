@@ -32,6 +32,9 @@ struct ContactThresholds {
 [[nodiscard]] ContactThresholds contactThresholds(float height_m, double fps);
 
 // Contacts of both feet, sorted by start frame (left before right on ties).
+// The joints findFootContacts reads: the feet and the toes.
+[[nodiscard]] std::vector<int> footContactJoints(const HumanoidMapping& mapping);
+
 [[nodiscard]] std::vector<FootContact> findFootContacts(const ModelTracks& tracks,
                                                         const HumanoidMapping& mapping, double fps,
                                                         const ContactThresholds& thresholds);

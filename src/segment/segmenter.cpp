@@ -50,6 +50,22 @@ std::vector<int> boundaryFrames(const std::vector<double>& seconds, const Clip& 
   return frames;
 }
 
+// Every joint the segmentation reads: the effector candidates (and a chosen main effector) in
+// body space, the body centre and the feet.
+std::vector<int> segmentationJoints(const HumanoidMapping& mapping, const SegmentOptions& options) {
+  std::vector<int> joints = bodyCentreJoints(mapping);
+  if (options.main_effector) {
+    joints.push_back(mapping.joint(*options.main_effector));
+  }
+  for (const Role role : effectorCandidates()) {
+    joints.push_back(mapping.joint(role));
+  }
+  for (const int joint : footContactJoints(mapping)) {
+    joints.push_back(joint);
+  }
+  return joints;
+}
+
 } // namespace
 
 const std::vector<Role>& effectorCandidates() {
@@ -63,7 +79,7 @@ Segmentation segmentClip(const Clip& clip, const HumanoidMapping& mapping,
   Segmentation result;
   const float height = mapping.frame.height_m > 0.0F ? mapping.frame.height_m : 1.7F;
   const PeriodThresholds thresholds = periodThresholds(height, clip.fps);
-  const ModelTracks tracks = computeModelTracks(clip);
+  const ModelTracks tracks = computeModelTracks(clip, segmentationJoints(mapping, options));
   const bool override_usable = options.main_effector && mapping.has(*options.main_effector);
   result.main_effector = override_usable
                              ? *options.main_effector

@@ -35,5 +35,46 @@ TEST(Pose, JointModelEqualsTheWholeSkeletonPassExactly) {
   EXPECT_GT(glm::length(model[3].translation - skeleton.rest[3].translation), 0.1F);
 }
 
+TEST(JointSubset, ClosesOverAncestorsInSkeletonOrderAndIgnoresUnmappedEntries) {
+  const Skeleton skeleton = branchedSkeleton();
+  const std::vector<int> read = {3, -1, 3};
+  const JointSubset subset(skeleton, read);
+  EXPECT_EQ(subset.joints(), (std::vector<int>{0, 1, 3}));
+  EXPECT_EQ(subset.column(3), 2);
+  EXPECT_EQ(subset.column(2), -1);
+  EXPECT_FALSE(subset.contains(4));
+  EXPECT_FALSE(subset.contains(-1));
+}
+
+TEST(JointSubset, ForwardKinematicsOverASubsetEqualsTheWholeSkeletonPassExactly) {
+  const Skeleton skeleton = branchedSkeleton();
+  Clip clip;
+  clip.skeleton = skeleton;
+  clip.fps = 30.0;
+  clip.resizeFrames(3);
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < skeleton.size(); ++j) {
+      clip.local(k, j).rotation =
+          glm::angleAxis(0.3F * static_cast<float>(k + j), glm::vec3{0.0F, 0.6F, 0.8F}) *
+          skeleton.rest[j].rotation;
+    }
+  }
+  const std::vector<int> read = {4, 1};
+  const JointSubset subset(skeleton, read);
+  const std::vector<glm::vec3> all = modelPositions(clip);
+  const std::vector<glm::vec3> some = modelPositions(clip, subset);
+  ASSERT_EQ(some.size(), 3U * static_cast<size_t>(subset.size()));
+  for (int k = 0; k < 3; ++k) {
+    std::vector<Transform> model;
+    localToModel(skeleton, framePose(clip, k), subset, model);
+    for (const int j : subset.joints()) {
+      const Transform whole = jointModel(skeleton, framePose(clip, k), j);
+      EXPECT_EQ(model[j].translation, whole.translation) << "frame " << k << ", joint " << j;
+      EXPECT_EQ(model[j].rotation, whole.rotation) << "frame " << k << ", joint " << j;
+      EXPECT_EQ(some[k * subset.size() + subset.column(j)], all[k * skeleton.size() + j]);
+    }
+  }
+}
+
 } // namespace
 } // namespace emotionize

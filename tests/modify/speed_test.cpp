@@ -68,7 +68,7 @@ TEST(Speed, CategoryFactorChangesOnlyItsPeriods) {
 
 // Coefficient of variation of the main effector's speed (body space) over the clip.
 double speedVariation(const Clip& clip, const HumanoidMapping& mapping) {
-  const auto path = bodyTrack(computeModelTracks(clip), mapping, mapping.joint(Role::rightHand));
+  const auto path = bodyTrack(clip, mapping, mapping.joint(Role::rightHand));
   std::vector<double> speed;
   for (size_t k = 1; k < path.size(); ++k) {
     speed.push_back(glm::distance(path[k], path[k - 1]));

@@ -61,8 +61,9 @@ Walk syntheticWalk(double fps, int frames) {
 TEST(FootContacts, SyntheticWalkPlantsWhereTheFeetStand) {
   const double fps = 30.0;
   const Walk walk = syntheticWalk(fps, 121); // 4 s
-  const std::vector<FootContact> contacts = findFootContacts(
-      computeModelTracks(walk.clip), walk.mapping, fps, contactThresholds(1.7F, fps));
+  const std::vector<FootContact> contacts =
+      findFootContacts(computeModelTracks(walk.clip, footContactJoints(walk.mapping)), walk.mapping,
+                       fps, contactThresholds(1.7F, fps));
   // Plants (frames at 30 fps): left [0,18], [30,48], [60,78], [90,108]; right [0,3] (the tail
   // of a plant begun before the clip), [15,33], [45,63], [75,93], [105,120].
   struct Expected {
@@ -94,8 +95,9 @@ TEST(FootContacts, FeetInTheAirHaveNoContact) {
     walk.clip.local(k, 1).translation = {0.1F, kAnkle + lift, 0.0F};
     walk.clip.local(k, 2).translation = {-0.1F, kAnkle + lift, 0.0F};
   }
-  const std::vector<FootContact> contacts = findFootContacts(
-      computeModelTracks(walk.clip), walk.mapping, fps, contactThresholds(1.7F, fps));
+  const std::vector<FootContact> contacts =
+      findFootContacts(computeModelTracks(walk.clip, footContactJoints(walk.mapping)), walk.mapping,
+                       fps, contactThresholds(1.7F, fps));
   ASSERT_EQ(contacts.size(), 4U);
   for (const FootContact& c : contacts) {
     EXPECT_TRUE(c.end_frame <= 17 || c.start_frame >= 43) << c.start_frame << ".." << c.end_frame;
@@ -104,8 +106,8 @@ TEST(FootContacts, FeetInTheAirHaveNoContact) {
 
 TEST(FootContacts, NoFramesNoContacts) {
   Walk walk = syntheticWalk(30.0, 0);
-  EXPECT_TRUE(findFootContacts(computeModelTracks(walk.clip), walk.mapping, 30.0,
-                               contactThresholds(1.7F, 30.0))
+  EXPECT_TRUE(findFootContacts(computeModelTracks(walk.clip, footContactJoints(walk.mapping)),
+                               walk.mapping, 30.0, contactThresholds(1.7F, 30.0))
                   .empty());
 }
 
