@@ -26,6 +26,16 @@ void Clip::makeHemisphereContinuous() {
   }
 }
 
+void Clip::makeHemisphereContinuous(std::span<const int> joints) {
+  for (int k = 1; k < frameCount(); ++k) {
+    for (const int j : joints) {
+      if (j >= 0) {
+        local(k, j).rotation = alignHemisphere(local(k, j).rotation, local(k - 1, j).rotation);
+      }
+    }
+  }
+}
+
 std::optional<std::string> Clip::validate() const {
   if (auto problem = skeleton.validate()) {
     return problem;

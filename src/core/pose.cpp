@@ -1,6 +1,7 @@
 #include "core/pose.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -25,16 +26,48 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
   }
 }
 
-Transform jointModel(const Skeleton& skeleton, std::span<const Transform> local, int joint) {
-  std::vector<int> ancestry; // joint first, root last
+namespace {
+
+// Calls visit(j) for `joint` and each of its ancestors, root first. The path is kept on the
+// stack: this runs per joint and frame in hot loops.
+template <class Visit> void visitAncestry(const Skeleton& skeleton, int joint, Visit visit) {
+  constexpr size_t kInline = 64;
+  std::array<int, kInline> inlinePath{};
+  std::vector<int> deepPath;
+  size_t depth = 0;
   for (int j = joint; j >= 0; j = skeleton.parents[j]) {
-    ancestry.push_back(j);
+    ++depth;
   }
-  Transform model = local[ancestry.back()];
-  for (auto it = ancestry.rbegin() + 1; it != ancestry.rend(); ++it) {
-    model = model * local[*it];
+  std::span<int> path(inlinePath.data(), std::min(depth, kInline));
+  if (depth > kInline) {
+    deepPath.resize(depth);
+    path = deepPath;
   }
+  size_t i = depth;
+  for (int j = joint; j >= 0; j = skeleton.parents[j]) {
+    path[--i] = j;
+  }
+  for (const int j : path) {
+    visit(j);
+  }
+}
+
+} // namespace
+
+Transform jointModel(const Skeleton& skeleton, std::span<const Transform> local, int joint) {
+  Transform model;
+  visitAncestry(skeleton, joint,
+                [&](int j) { model = skeleton.parents[j] < 0 ? local[j] : model * local[j]; });
   return model;
+}
+
+void ancestorsToModel(const Skeleton& skeleton, std::span<const Transform> local, int joint,
+                      std::vector<Transform>& model) {
+  model.resize(local.size());
+  visitAncestry(skeleton, joint, [&](int j) {
+    const int parent = skeleton.parents[j];
+    model[j] = parent < 0 ? local[j] : model[parent] * local[j];
+  });
 }
 
 std::span<const Transform> framePose(const Clip& clip, int frame) {
@@ -80,15 +113,43 @@ float restPoseExtent(const Skeleton& skeleton) {
   return std::max({extent.x, extent.y, extent.z});
 }
 
-void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out) {
+namespace {
+
+// The two samples around a fractional frame (clamped to the clip) and the weight of the second.
+struct SamplePair {
+  int k0 = 0;
+  int k1 = 0;
+  float t = 0.0F;
+};
+
+SamplePair samplePair(const Clip& clip, double frame) {
   const int last = clip.frameCount() - 1;
   const double clamped = std::clamp(frame, 0.0, static_cast<double>(last));
   const int k0 = std::min(static_cast<int>(std::floor(clamped)), last);
-  const int k1 = std::min(k0 + 1, last);
-  const auto t = static_cast<float>(clamped - k0);
+  return {k0, std::min(k0 + 1, last), static_cast<float>(clamped - k0)};
+}
+
+Transform sampleJoint(const Clip& clip, const SamplePair& at, int joint) {
+  return at.t == 0.0F ? clip.local(at.k0, joint)
+                      : interpolate(clip.local(at.k0, joint), clip.local(at.k1, joint), at.t);
+}
+
+} // namespace
+
+void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out) {
+  const SamplePair at = samplePair(clip, frame);
   out.resize(clip.jointCount());
   for (int j = 0; j < clip.jointCount(); ++j) {
-    out[j] = t == 0.0F ? clip.local(k0, j) : interpolate(clip.local(k0, j), clip.local(k1, j), t);
+    out[j] = sampleJoint(clip, at, j);
+  }
+}
+
+void sampleLocalPose(const Clip& clip, double frame, const JointSubset& subset,
+                     std::vector<Transform>& out) {
+  const SamplePair at = samplePair(clip, frame);
+  out.resize(clip.jointCount());
+  for (const int j : subset.joints()) {
+    out[j] = sampleJoint(clip, at, j);
   }
 }
 

@@ -28,6 +28,12 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
 [[nodiscard]] Transform jointModel(const Skeleton& skeleton, std::span<const Transform> local,
                                    int joint);
 
+// Model-space transforms of `joint` and its ancestors only: model[j] for those j is exactly what
+// localToModel gives; the other entries are left as they were. `model` is resized to
+// local.size(). For an IK chain, which reads a few joints along one path from the root.
+void ancestorsToModel(const Skeleton& skeleton, std::span<const Transform> local, int joint,
+                      std::vector<Transform>& model);
+
 // The local pose of one frame, as a view into the clip.
 [[nodiscard]] std::span<const Transform> framePose(const Clip& clip, int frame);
 
@@ -48,5 +54,10 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
 // The local pose at `frame` (fractional, in frames since the clip's start), interpolating
 // between the neighbouring samples; clamped to the clip's range.
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out);
+
+// The same for the joints of `subset` only: out[j] for j in subset.joints(); the other entries
+// are left as they were. `out` is resized to the clip's joint count.
+void sampleLocalPose(const Clip& clip, double frame, const JointSubset& subset,
+                     std::vector<Transform>& out);
 
 } // namespace emotionize

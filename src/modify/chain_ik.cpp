@@ -39,7 +39,7 @@ TwoBoneIkResult reachWithChain(const Skeleton& skeleton, std::span<Transform> lo
                                const IkChain& chain, const ChainGoal& goal) {
   const float weight = std::clamp(goal.weight, 0.0F, 1.0F);
   std::vector<Transform> model;
-  localToModel(skeleton, local, model);
+  ancestorsToModel(skeleton, local, chain.end, model); // every joint read is one of them
   const int upperParent = skeleton.parents[chain.upper];
   const TwoBoneIkInput input{upperParent < 0 ? Transform{} : model[upperParent],
                              model[chain.upper],
@@ -53,7 +53,7 @@ TwoBoneIkResult reachWithChain(const Skeleton& skeleton, std::span<Transform> lo
   local[chain.upper].rotation = blend(local[chain.upper].rotation, solved.upper_local, weight);
   local[chain.lower].rotation = blend(local[chain.lower].rotation, solved.lower_local, weight);
   if (goal.end_rotation) {
-    localToModel(skeleton, local, model);
+    ancestorsToModel(skeleton, local, chain.end, model); // every joint read is one of them
     const glm::quat endLocal = glm::normalize(
         glm::inverse(parentRotation(skeleton, model, chain.end)) * *goal.end_rotation);
     local[chain.end].rotation = blend(local[chain.end].rotation, endLocal, weight);

@@ -79,7 +79,7 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
   // last half frame of a contact is compared like for like.
   std::vector<glm::vec3> sourceTrack;
   for (int k = out.first; k <= out.last; ++k) {
-    sourceTrack.push_back(warped.model[k][foot].translation);
+    sourceTrack.push_back(warped.model(k, foot).translation);
   }
   drifts[0] = horizontalDrift(sourceTrack, up);
   drifts[1] = horizontalDrift(jointTrack(before, foot, out.first, out.last), up);
@@ -89,7 +89,7 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
   float targetError = 0.0F;
   for (int k = out.first; k <= out.last; ++k) {
     targetError =
-        std::max(targetError, glm::length(held[k - out.first] - warped.model[k][foot].translation));
+        std::max(targetError, glm::length(held[k - out.first] - warped.model(k, foot).translation));
   }
   float correction = 0.0F;
   float pelvisDrop = 0.0F;
@@ -152,8 +152,16 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
   const Clip before = output;
   const int blendFrames =
       std::max(1, static_cast<int>(std::lround(kConstraintBlendSeconds * output.fps)));
-  const WarpedSource warped = sampleWarpedSource(source, usedWarp);
   const std::vector<LegChain> legs = legChains(mapping, output.skeleton);
+  // The joints the pass reads from the warped source: feet and toes, and targets' effectors.
+  std::vector<int> sourceJoints;
+  for (const LegChain& leg : legs) {
+    sourceJoints.insert(sourceJoints.end(), {leg.chain.end, leg.toes});
+  }
+  for (const EffectorTarget& target : targets) {
+    sourceJoints.push_back(mapping.joint(target.effector));
+  }
+  const WarpedSource warped(source, usedWarp, sourceJoints);
   const std::vector<LockedContact> locked =
       lockFeet(output, source, usedWarp, warped, mapping, legs, segmentation, blendFrames);
   report["blend_frames"] = blendFrames;

@@ -4,7 +4,8 @@
 // character file's effector targets (modify/effector_targets.hpp), so changing ranges and
 // posture no longer makes feet slide or grabs miss.
 //
-// Inputs: `output` is the modified clip (same skeleton as `source`, output frames); `warp`
+// Inputs: `output` is the modified clip (same skeleton as `source`, output frames, a valid Clip:
+// hemisphere-continuous); `warp`
 // maps each output frame to the source frame it shows (an empty warp, or one whose length
 // differs from the output, is taken as the identity when output and source have the same frame
 // count). Contacts and target times are in the source's frames and time.

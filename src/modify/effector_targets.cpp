@@ -51,6 +51,7 @@ nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, con
                                            const std::vector<EffectorTarget>& targets,
                                            int blend_frames) {
   nlohmann::ordered_json report = nlohmann::ordered_json::array();
+  std::vector<int> changed; // joints whose rotations a hold turned
   for (const EffectorTarget& target : targets) {
     nlohmann::ordered_json entry;
     entry["effector"] = std::string(roleName(target.effector));
@@ -86,10 +87,11 @@ nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, con
     };
     const auto [positionBefore, orientationBefore] = errors(output);
 
+    changed.insert(changed.end(), {chain->upper, chain->lower, chain->end});
     const OutputInterval instant{held, held};
     for (int k = std::max(0, held - blend_frames);
          k <= std::min(output.frameCount() - 1, held + blend_frames); ++k) {
-      const Transform& reference = k == held ? goal : warped.model[k][chain->end];
+      const Transform& reference = k == held ? goal : warped.model(k, chain->end);
       const std::span<Transform> local = framePoseOf(output, k);
       const float weight = holdWeight(k, instant, blend_frames);
       if (target.position) {
@@ -118,7 +120,7 @@ nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, con
                                       {"after", roundTo(orientationAfter, 0.001)}};
     report.push_back(entry);
   }
-  output.makeHemisphereContinuous();
+  output.makeHemisphereContinuous(changed);
   return report;
 }
 

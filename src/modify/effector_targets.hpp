@@ -22,7 +22,8 @@
 
 namespace emotionize {
 
-// Changes `output` in place; returns one report entry per target, in order.
+// Changes `output` in place (it must be hemisphere-continuous, as a valid Clip is; only the
+// held chains' tracks are re-aligned afterwards); returns one report entry per target, in order.
 nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, const TimeWarp& warp,
                                            const WarpedSource& warped,
                                            const HumanoidMapping& mapping,

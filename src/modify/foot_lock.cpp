@@ -57,12 +57,11 @@ float loweringNeeded(const std::vector<Transform>& model, const IkChain& chain,
 // Moves the hips joint by `drop` metres down `up` in model space.
 void lowerHips(const Skeleton& skeleton, std::span<Transform> local, int hips, float drop,
                const glm::vec3& up) {
-  std::vector<Transform> model;
-  localToModel(skeleton, local, model);
   const int parent = skeleton.parents[hips];
   glm::vec3 delta = -drop * up;
   if (parent >= 0) {
-    delta = (glm::inverse(model[parent].rotation) * delta) / model[parent].scale;
+    const Transform above = jointModel(skeleton, local, parent);
+    delta = (glm::inverse(above.rotation) * delta) / above.scale;
   }
   local[hips].translation += delta;
 }
@@ -78,14 +77,6 @@ std::vector<Floors> sourceFloors(const Clip& source, const WarpedSource& warped,
                                  const std::vector<LegChain>& legs, const glm::vec3& up) {
   std::vector<Floors> floors(
       legs.size(), {std::numeric_limits<float>::max(), std::numeric_limits<float>::max()});
-  const auto lower = [&](const std::vector<Transform>& model) {
-    for (size_t i = 0; i < legs.size(); ++i) {
-      floors[i].foot = std::min(floors[i].foot, heightOf(model[legs[i].chain.end].translation, up));
-      if (legs[i].toes >= 0) {
-        floors[i].toes = std::min(floors[i].toes, heightOf(model[legs[i].toes].translation, up));
-      }
-    }
-  };
   for (size_t i = 0; i < legs.size(); ++i) {
     for (const glm::vec3& p : jointTrack(source, legs[i].chain.end, 0, source.frameCount() - 1)) {
       floors[i].foot = std::min(floors[i].foot, heightOf(p, up));
@@ -96,8 +87,15 @@ std::vector<Floors> sourceFloors(const Clip& source, const WarpedSource& warped,
       }
     }
   }
-  for (const std::vector<Transform>& frame : warped.model) {
-    lower(frame);
+  for (int k = 0; k < warped.frameCount(); ++k) {
+    for (size_t i = 0; i < legs.size(); ++i) {
+      floors[i].foot =
+          std::min(floors[i].foot, heightOf(warped.model(k, legs[i].chain.end).translation, up));
+      if (legs[i].toes >= 0) {
+        floors[i].toes =
+            std::min(floors[i].toes, heightOf(warped.model(k, legs[i].toes).translation, up));
+      }
+    }
   }
   return floors;
 }
@@ -180,11 +178,11 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
       weight[c.leg] = std::max(weight[c.leg], holdWeight(k, c.output, blend_frames));
     }
 
-    localToModel(output.skeleton, local, model);
     float drop = 0.0F;
     for (size_t i = 0; i < legs.size(); ++i) {
       if (weight[i] > 0.0F) {
-        const glm::vec3 target = warped.model[k][legs[i].chain.end].translation;
+        ancestorsToModel(output.skeleton, local, legs[i].chain.end, model);
+        const glm::vec3 target = warped.model(k, legs[i].chain.end).translation;
         drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i].chain, target, up));
       }
     }
@@ -197,7 +195,7 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
         continue;
       }
       const LegChain& leg = legs[i];
-      const Transform& sourceFoot = warped.model[k][leg.chain.end];
+      const Transform& sourceFoot = warped.model(k, leg.chain.end);
       ChainGoal goal{sourceFoot.translation, std::nullopt, weight[i]};
       if (leg.toes >= 0) {
         goal.end_rotation = sourceFoot.rotation;
@@ -206,7 +204,7 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
       if (leg.toes >= 0) {
         local[leg.toes].rotation = glm::normalize(glm::slerp(
             local[leg.toes].rotation,
-            alignHemisphere(warped.local[k][leg.toes].rotation, local[leg.toes].rotation),
+            alignHemisphere(warped.local(k, leg.toes).rotation, local[leg.toes].rotation),
             weight[i]));
       }
     }
@@ -214,7 +212,12 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
       keepAboveFloor(output.skeleton, local, legs[i], floors[i], up);
     }
   }
-  output.makeHemisphereContinuous();
+  // Only leg rotations changed (the hips only move): re-align just those tracks.
+  std::vector<int> changed;
+  for (const LegChain& leg : legs) {
+    changed.insert(changed.end(), {leg.chain.upper, leg.chain.lower, leg.chain.end, leg.toes});
+  }
+  output.makeHemisphereContinuous(changed);
   return locked;
 }
 

@@ -44,8 +44,9 @@ struct LockedContact {
                          // outside the source, no output frame shows it); empty when held
 };
 
-// Runs the pass over `output` in place; returns every contact of the segmentation, in order,
-// with the output frames it was held over or the reason it was not.
+// Runs the pass over `output` in place (it must be hemisphere-continuous, as a valid Clip is;
+// only the legs' tracks are re-aligned afterwards); returns every contact of the segmentation, in
+// order, with the output frames it was held over or the reason it was not.
 std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const TimeWarp& warp,
                                     const WarpedSource& warped, const HumanoidMapping& mapping,
                                     const std::vector<LegChain>& legs,

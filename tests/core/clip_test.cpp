@@ -49,6 +49,19 @@ TEST(Clip, ValidateNamesHemisphereFlipAndMakeContinuousFixesIt) {
   EXPECT_FALSE(clip.validate().has_value());
 }
 
+TEST(Clip, MakeContinuousForSomeJointsFlipsOnlyThem) {
+  Clip clip = twoJointClip();
+  clip.local(1, 0).rotation = -clip.local(1, 0).rotation;
+  clip.local(2, 1).rotation = -clip.local(2, 1).rotation;
+  const std::vector<int> tip = {-1, 1};
+  clip.makeHemisphereContinuous(tip);
+  EXPECT_GT(glm::dot(clip.local(2, 1).rotation, clip.local(1, 1).rotation), 0.0F);
+  EXPECT_LT(glm::dot(clip.local(1, 0).rotation, clip.local(0, 0).rotation), 0.0F); // not asked
+  const std::vector<int> root = {0};
+  clip.makeHemisphereContinuous(root);
+  EXPECT_FALSE(clip.validate().has_value());
+}
+
 TEST(Clip, ValidateRejectsParentAfterChild) {
   Clip clip = twoJointClip();
   clip.skeleton.parents[0] = 1;

@@ -73,7 +73,36 @@ TEST(JointSubset, ForwardKinematicsOverASubsetEqualsTheWholeSkeletonPassExactly)
       EXPECT_EQ(model[j].rotation, whole.rotation) << "frame " << k << ", joint " << j;
       EXPECT_EQ(some[k * subset.size() + subset.column(j)], all[k * skeleton.size() + j]);
     }
+    std::vector<Transform> path;
+    ancestorsToModel(skeleton, framePose(clip, k), 3, path);
+    for (const int j : {0, 1, 3}) {
+      const Transform whole = jointModel(skeleton, framePose(clip, k), j);
+      EXPECT_EQ(path[j].translation, whole.translation) << "frame " << k << ", joint " << j;
+      EXPECT_EQ(path[j].rotation, whole.rotation) << "frame " << k << ", joint " << j;
+    }
   }
+}
+
+TEST(JointSubset, SamplingASubsetEqualsSamplingTheWholePose) {
+  Clip clip;
+  clip.skeleton = branchedSkeleton();
+  clip.fps = 30.0;
+  clip.resizeFrames(2);
+  for (int j = 0; j < clip.jointCount(); ++j) {
+    clip.local(1, j).rotation = glm::angleAxis(0.9F, glm::vec3{1.0F, 0.0F, 0.0F});
+    clip.local(1, j).translation += glm::vec3(0.2F);
+  }
+  const std::vector<int> read = {2};
+  const JointSubset subset(clip.skeleton, read);
+  std::vector<Transform> whole;
+  std::vector<Transform> some;
+  sampleLocalPose(clip, 0.4, whole);
+  sampleLocalPose(clip, 0.4, subset, some);
+  for (const int j : subset.joints()) {
+    EXPECT_EQ(some[j].rotation, whole[j].rotation) << j;
+    EXPECT_EQ(some[j].translation, whole[j].translation) << j;
+  }
+  EXPECT_NE(whole[2].rotation, clip.local(0, 2).rotation); // really interpolated
 }
 
 } // namespace
