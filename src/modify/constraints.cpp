@@ -62,6 +62,22 @@ double horizontalPath(const Clip& clip, int joint, const glm::vec3& up) {
   return length;
 }
 
+// `output` is `source` bit for bit, shown frame for frame by `warp`.
+bool showsSourceUnchanged(const Clip& output, const Clip& source, const TimeWarp& warp) {
+  if (output.frames.size() != source.frames.size() || output.fps != source.fps) {
+    return false;
+  }
+  for (size_t k = 0; k < warp.source_frame.size(); ++k) {
+    if (warp.source_frame[k] != static_cast<double>(k)) {
+      return false;
+    }
+  }
+  const auto same = [](const Transform& a, const Transform& b) {
+    return a.translation == b.translation && a.rotation == b.rotation && a.scale == b.scale;
+  };
+  return std::equal(output.frames.begin(), output.frames.end(), source.frames.begin(), same);
+}
+
 struct ContactSummary {
   nlohmann::ordered_json entry;
   std::array<double, 3> drift_m{}; // source, before, after
@@ -162,8 +178,13 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
     sourceJoints.push_back(mapping.joint(target.effector));
   }
   const WarpedSource warped(source, usedWarp, sourceJoints);
-  const std::vector<LockedContact> locked =
-      lockFeet(output, source, usedWarp, warped, mapping, legs, segmentation, blendFrames);
+  const std::vector<LockedContact> locked = planContacts(segmentation, legs, source, usedWarp);
+  // The source itself, frame for frame (the neutral profile): every planted foot already is
+  // where the source has it, so holding it could only add the IK's rounding and bend the legs
+  // the source holds straight. The report then measures the unchanged clip.
+  if (!showsSourceUnchanged(output, source, usedWarp)) {
+    lockFeet(output, source, warped, mapping, legs, locked, blendFrames);
+  }
   report["blend_frames"] = blendFrames;
   report["effector_targets"] =
       holdEffectorTargets(output, source, usedWarp, warped, mapping, targets, blendFrames);

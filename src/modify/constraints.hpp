@@ -26,7 +26,9 @@
 // frames: of the time-warped source, of the output before and after the pass.
 // max_target_error_mm is the largest distance of the foot from where the time-warped source has
 // it; max_correction_deg the largest change of a thigh or shin rotation, blend frames included.
-// A pass that cannot run says why under "skipped" and leaves `output` as is.
+// A pass that cannot run says why under "skipped" and leaves `output` as is. An `output` that
+// is the source itself, frame for frame (the neutral profile), keeps its feet as they are:
+// they already are where the source has them.
 
 #include <vector>
 

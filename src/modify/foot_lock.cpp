@@ -136,10 +136,9 @@ std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& 
   return legs;
 }
 
-std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const TimeWarp& warp,
-                                    const WarpedSource& warped, const HumanoidMapping& mapping,
-                                    const std::vector<LegChain>& legs,
-                                    const Segmentation& segmentation, int blend_frames) {
+std::vector<LockedContact> planContacts(const Segmentation& segmentation,
+                                        const std::vector<LegChain>& legs, const Clip& source,
+                                        const TimeWarp& warp) {
   std::vector<LockedContact> locked;
   for (const FootContact& contact : segmentation.contacts) {
     LockedContact entry{contact, -1, {}, {}};
@@ -161,7 +160,12 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
     }
     locked.push_back(entry);
   }
+  return locked;
+}
 
+void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
+              const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
+              const std::vector<LockedContact>& locked, int blend_frames) {
   const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
   const std::vector<Floors> floors = sourceFloors(source, warped, legs, up);
@@ -218,7 +222,6 @@ std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const Time
     changed.insert(changed.end(), {leg.chain.upper, leg.chain.lower, leg.chain.end, leg.toes});
   }
   output.makeHemisphereContinuous(changed);
-  return locked;
 }
 
 } // namespace emotionize

@@ -44,12 +44,16 @@ struct LockedContact {
                          // outside the source, no output frame shows it); empty when held
 };
 
+// Every contact of the segmentation, in order, with the output frames it is held over or the
+// reason it is not.
+[[nodiscard]] std::vector<LockedContact> planContacts(const Segmentation& segmentation,
+                                                      const std::vector<LegChain>& legs,
+                                                      const Clip& source, const TimeWarp& warp);
+
 // Runs the pass over `output` in place (it must be hemisphere-continuous, as a valid Clip is;
-// only the legs' tracks are re-aligned afterwards); returns every contact of the segmentation, in
-// order, with the output frames it was held over or the reason it was not.
-std::vector<LockedContact> lockFeet(Clip& output, const Clip& source, const TimeWarp& warp,
-                                    const WarpedSource& warped, const HumanoidMapping& mapping,
-                                    const std::vector<LegChain>& legs,
-                                    const Segmentation& segmentation, int blend_frames);
+// only the legs' tracks are re-aligned afterwards), holding the contacts of `locked`.
+void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
+              const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
+              const std::vector<LockedContact>& locked, int blend_frames);
 
 } // namespace emotionize
