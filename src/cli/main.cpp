@@ -5,11 +5,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/allocator_tuning.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 
 int main(int argc, char** argv) {
   using namespace emotionize;
+  keepFreedMemoryForReuse();
   CLI::App app{"emotionize: turns neutral character animation (BVH, glTF) into emotional "
                "variants (glTF) with a period/segmentation report.",
                "emotionize"};
