@@ -19,11 +19,19 @@ std::vector<glm::vec3> gaussianSmooth(std::span<const glm::vec3> signal, double 
     sum += w;
   }
   const int last = static_cast<int>(signal.size()) - 1;
+  const std::vector<glm::dvec3> wide(signal.begin(), signal.end());
   for (int k = 0; k <= last; ++k) {
     glm::dvec3 acc{0.0};
-    for (int i = -radius; i <= radius; ++i) {
-      const int source = std::clamp(k + i, 0, last);
-      acc += kernel[static_cast<size_t>(i + radius)] * glm::dvec3(signal[source]);
+    if (k - radius >= 0 && k + radius <= last) {
+      // Inside, no tap needs clamping: the same sum in the same order, without the clamps.
+      const glm::dvec3* window = wide.data() + (k - radius);
+      for (size_t i = 0; i < kernel.size(); ++i) {
+        acc += kernel[i] * window[i];
+      }
+    } else {
+      for (int i = -radius; i <= radius; ++i) {
+        acc += kernel[static_cast<size_t>(i + radius)] * wide[std::clamp(k + i, 0, last)];
+      }
     }
     out[k] = glm::vec3(acc / sum);
   }
