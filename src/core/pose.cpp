@@ -113,6 +113,25 @@ float restPoseExtent(const Skeleton& skeleton) {
   return std::max({extent.x, extent.y, extent.z});
 }
 
+Clip extractJoints(const Clip& clip, const JointSubset& subset) {
+  Clip part;
+  part.name = clip.name;
+  part.fps = clip.fps;
+  part.start_time_s = clip.start_time_s;
+  for (const int j : subset.joints()) {
+    const int parent = clip.skeleton.parents[j];
+    part.skeleton.add(clip.skeleton.names[j], parent < 0 ? -1 : subset.column(parent),
+                      clip.skeleton.rest[j]);
+  }
+  part.frames.reserve(static_cast<size_t>(clip.frameCount()) * subset.joints().size());
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    for (const int j : subset.joints()) {
+      part.frames.push_back(clip.local(k, j));
+    }
+  }
+  return part;
+}
+
 namespace {
 
 // The two samples around a fractional frame (clamped to the clip) and the weight of the second.

@@ -51,6 +51,11 @@ void ancestorsToModel(const Skeleton& skeleton, std::span<const Transform> local
 // units: a size measure that does not assume which way the rest pose stands.
 [[nodiscard]] float restPoseExtent(const Skeleton& skeleton);
 
+// The clip restricted to the subset's joints: joint subset.column(j) of the result is joint j
+// of `clip`, with the same name, rest and local transforms, and parents renumbered. The subset
+// holds every ancestor, so model transforms of the result are bit-identical to the clip's.
+[[nodiscard]] Clip extractJoints(const Clip& clip, const JointSubset& subset);
+
 // The local pose at `frame` (fractional, in frames since the clip's start), interpolating
 // between the neighbouring samples; clamped to the clip's range.
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out);

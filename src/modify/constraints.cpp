@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/pose.hpp"
 #include "modify/effector_targets.hpp"
 #include "modify/foot_drift.hpp"
 #include "modify/foot_lock.hpp"
@@ -78,14 +79,41 @@ bool showsSourceUnchanged(const Clip& output, const Clip& source, const TimeWarp
   return std::equal(output.frames.begin(), output.frames.end(), source.frames.begin(), same);
 }
 
+// The legs and the hips of the output before the pass (with their ancestors): all the report
+// compares the held clip with, at a fraction of a whole clip's copy.
+struct LegsBefore {
+  JointSubset joints;
+  Clip clip; // joint joints.column(j) is joint j of the output
+
+  LegsBefore(const Clip& output, const std::vector<LegChain>& legs, int hips)
+      : joints(output.skeleton, legJoints(legs, hips)), clip(extractJoints(output, joints)) {}
+
+  [[nodiscard]] std::vector<glm::vec3> track(int joint, int first, int last) const {
+    return jointTrack(clip, joints.column(joint), first, last);
+  }
+  [[nodiscard]] const Transform& local(int frame, int joint) const {
+    return clip.local(frame, joints.column(joint));
+  }
+
+private:
+  static std::vector<int> legJoints(const std::vector<LegChain>& legs, int hips) {
+    std::vector<int> joints{hips};
+    for (const LegChain& leg : legs) {
+      joints.insert(joints.end(), {leg.chain.upper, leg.chain.lower, leg.chain.end});
+    }
+    return joints;
+  }
+};
+
 struct ContactSummary {
   nlohmann::ordered_json entry;
   std::array<double, 3> drift_m{}; // source, before, after
 };
 
 ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg,
-                                const Clip& before, const Clip& after, const WarpedSource& warped,
-                                const HumanoidMapping& mapping, int blendFrames) {
+                                const LegsBefore& before, const Clip& after,
+                                const WarpedSource& warped, const HumanoidMapping& mapping,
+                                int blendFrames) {
   ContactSummary summary;
   std::array<double, 3>& drifts = summary.drift_m;
   const glm::vec3 up = verticalAxis(mapping.frame.up);
@@ -98,7 +126,7 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
     sourceTrack.push_back(warped.model(k, foot).translation);
   }
   drifts[0] = horizontalDrift(sourceTrack, up);
-  drifts[1] = horizontalDrift(jointTrack(before, foot, out.first, out.last), up);
+  drifts[1] = horizontalDrift(before.track(foot, out.first, out.last), up);
   const std::vector<glm::vec3> held = jointTrack(after, foot, out.first, out.last);
   drifts[2] = horizontalDrift(held, up);
 
@@ -113,7 +141,7 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
   std::vector<glm::vec3> hipsBefore;
   std::vector<glm::vec3> hipsAfter;
   if (hips >= 0) {
-    hipsBefore = jointTrack(before, hips, out.first, out.last);
+    hipsBefore = before.track(hips, out.first, out.last);
     hipsAfter = jointTrack(after, hips, out.first, out.last);
   }
   for (int k = std::max(0, out.first - blendFrames);
@@ -165,10 +193,10 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
     return result;
   }
 
-  const Clip before = output;
   const int blendFrames =
       std::max(1, static_cast<int>(std::lround(kConstraintBlendSeconds * output.fps)));
   const std::vector<LegChain> legs = legChains(mapping, output.skeleton);
+  const LegsBefore before(output, legs, mapping.joint(Role::hips));
   // The joints the pass reads from the warped source: feet and toes, and targets' effectors.
   std::vector<int> sourceJoints;
   for (const LegChain& leg : legs) {

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,27 @@ TEST(JointSubset, ForwardKinematicsOverASubsetEqualsTheWholeSkeletonPassExactly)
       EXPECT_EQ(path[j].translation, whole.translation) << "frame " << k << ", joint " << j;
       EXPECT_EQ(path[j].rotation, whole.rotation) << "frame " << k << ", joint " << j;
     }
+  }
+}
+
+TEST(JointSubset, ExtractedJointsKeepTheirModelTransformsExactly) {
+  Clip clip;
+  clip.skeleton = branchedSkeleton();
+  clip.fps = 30.0;
+  clip.resizeFrames(2);
+  clip.local(1, 3).rotation = glm::angleAxis(0.5F, glm::vec3{0.0F, 0.0F, 1.0F});
+  const std::vector<int> read = {3};
+  const JointSubset subset(clip.skeleton, read);
+  const Clip part = extractJoints(clip, subset);
+  ASSERT_FALSE(part.validate().has_value()) << *part.validate();
+  EXPECT_EQ(part.skeleton.names, (std::vector<std::string>{"root", "left", "left_tip"}));
+  EXPECT_EQ(part.skeleton.parents, (std::vector<int>{-1, 0, 1}));
+  EXPECT_EQ(part.frameCount(), 2);
+  for (int k = 0; k < 2; ++k) {
+    const Transform whole = jointModel(clip.skeleton, framePose(clip, k), 3);
+    const Transform extracted = jointModel(part.skeleton, framePose(part, k), 2);
+    EXPECT_EQ(extracted.translation, whole.translation) << k;
+    EXPECT_EQ(extracted.rotation, whole.rotation) << k;
   }
 }
 
