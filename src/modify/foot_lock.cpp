@@ -77,38 +77,42 @@ std::vector<Floors> sourceFloors(const Clip& source, const WarpedSource& warped,
                                  const std::vector<LegChain>& legs, const glm::vec3& up) {
   std::vector<Floors> floors(
       legs.size(), {std::numeric_limits<float>::max(), std::numeric_limits<float>::max()});
-  for (size_t i = 0; i < legs.size(); ++i) {
-    for (const glm::vec3& p : jointTrack(source, legs[i].chain.end, 0, source.frameCount() - 1)) {
-      floors[i].foot = std::min(floors[i].foot, heightOf(p, up));
-    }
-    if (legs[i].toes >= 0) {
-      for (const glm::vec3& p : jointTrack(source, legs[i].toes, 0, source.frameCount() - 1)) {
-        floors[i].toes = std::min(floors[i].toes, heightOf(p, up));
+  // positionOf(joint): the joint's model-space position in the pose at hand.
+  const auto lower = [&](const auto& positionOf) {
+    for (size_t i = 0; i < legs.size(); ++i) {
+      floors[i].foot = std::min(floors[i].foot, heightOf(positionOf(legs[i].chain.end), up));
+      if (legs[i].toes >= 0) {
+        floors[i].toes = std::min(floors[i].toes, heightOf(positionOf(legs[i].toes), up));
       }
     }
+  };
+  std::vector<int> feet;
+  for (const LegChain& leg : legs) {
+    feet.insert(feet.end(), {leg.chain.end, leg.toes});
+  }
+  const JointSubset subset(source.skeleton, feet);
+  std::vector<Transform> model;
+  for (int k = 0; k < source.frameCount(); ++k) {
+    localToModel(source.skeleton, framePose(source, k), subset, model);
+    lower([&](int joint) { return model[joint].translation; });
   }
   for (int k = 0; k < warped.frameCount(); ++k) {
-    for (size_t i = 0; i < legs.size(); ++i) {
-      floors[i].foot =
-          std::min(floors[i].foot, heightOf(warped.model(k, legs[i].chain.end).translation, up));
-      if (legs[i].toes >= 0) {
-        floors[i].toes =
-            std::min(floors[i].toes, heightOf(warped.model(k, legs[i].toes).translation, up));
-      }
-    }
+    lower([&](int joint) { return warped.model(k, joint).translation; });
   }
   return floors;
 }
 
 // Raises the foot (keeping its model orientation) until neither it nor its toes are below the
-// source's floor.
+// source's floor. `footAndToes` holds the leg's foot and toes (with their ancestors); `model` is
+// scratch space.
 void keepAboveFloor(const Skeleton& skeleton, std::span<Transform> local, const LegChain& leg,
-                    const Floors& floor, const glm::vec3& up) {
-  const Transform foot = jointModel(skeleton, local, leg.chain.end);
+                    const JointSubset& footAndToes, const Floors& floor, const glm::vec3& up,
+                    std::vector<Transform>& model) {
+  localToModel(skeleton, local, footAndToes, model);
+  const Transform foot = model[leg.chain.end];
   float deficit = floor.foot - heightOf(foot.translation, up);
   if (leg.toes >= 0) {
-    deficit = std::max(
-        deficit, floor.toes - heightOf(jointModel(skeleton, local, leg.toes).translation, up));
+    deficit = std::max(deficit, floor.toes - heightOf(model[leg.toes].translation, up));
   }
   if (deficit > kFloorTolerance_m) {
     reachWithChain(skeleton, local, leg.chain,
@@ -169,6 +173,11 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
   const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
   const std::vector<Floors> floors = sourceFloors(source, warped, legs, up);
+  std::vector<JointSubset> footAndToes;
+  for (const LegChain& leg : legs) {
+    const std::vector<int> joints = {leg.chain.end, leg.toes};
+    footAndToes.emplace_back(output.skeleton, joints);
+  }
   const int joints = output.jointCount();
   std::vector<Transform> model;
   for (int k = 0; k < output.frameCount(); ++k) {
@@ -213,7 +222,7 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
       }
     }
     for (size_t i = 0; i < legs.size(); ++i) {
-      keepAboveFloor(output.skeleton, local, legs[i], floors[i], up);
+      keepAboveFloor(output.skeleton, local, legs[i], footAndToes[i], floors[i], up, model);
     }
   }
   // Only leg rotations changed (the hips only move): re-align just those tracks.
