@@ -4,17 +4,41 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdint>
 #endif
 
 namespace emotionize {
 
-void keepFreedMemoryForReuse() {
+void tuneAllocatorForClips() {
 #if defined(__GLIBC__)
-  // glibc's largest mmap threshold on 64-bit systems (larger values are refused); above any
-  // buffer of all but hour-long clips.
-  constexpr int kLargeBytes = 32 * 1024 * 1024;
-  mallopt(M_MMAP_THRESHOLD, kLargeBytes);
-  mallopt(M_TRIM_THRESHOLD, kLargeBytes);
+  // Blocks up to glibc's largest mmap threshold (32 MiB on 64-bit) come from the heap, and
+  // freed memory stays there for the next stage instead of going back to the kernel.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+  // One heap for every thread (worker threads would otherwise get arenas of their own, which
+  // the huge-page advice below does not cover).
+  mallopt(M_ARENA_MAX, 1);
+  // Grow the heap once by a generous pad now and ask for transparent huge pages on it: one
+  // page fault per 2 MiB instead of per 4 KiB. Untouched address space costs nothing.
+  constexpr int kPadBytes = 256 * 1024 * 1024;
+  mallopt(M_TOP_PAD, kPadBytes);
+  auto* const start = static_cast<char*>(sbrk(0));
+  // Larger than what start-up left free at the top, so the heap grows (by the pad); volatile,
+  // so the pair is not optimized away.
+  void* volatile probe = std::malloc(1024 * 1024);
+  std::free(probe);
+  auto* const end = static_cast<char*>(sbrk(0));
+  constexpr std::uintptr_t kHugePage = 2 * 1024 * 1024;
+  const std::uintptr_t first =
+      (reinterpret_cast<std::uintptr_t>(start) + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(end) & ~(kHugePage - 1);
+  if (last > first) {
+    madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  }
 #endif
 }
 

@@ -4,9 +4,12 @@
 namespace emotionize {
 
 // Every stage of the pipeline allocates clip-sized buffers (megabytes) and frees them again.
-// glibc hands blocks that large to mmap and back to the kernel on free, so each stage faulted
-// in freshly zeroed pages: a fifth of the CPU time of a three-emotion conversion. This keeps
-// freed memory in the heap for the next stage instead. No effect on other C libraries.
-void keepFreedMemoryForReuse();
+// With glibc's defaults, blocks that large go to mmap and back to the kernel on free, so each
+// stage faulted in freshly zeroed 4 KiB pages, and page faults are dear (more so in virtual
+// machines): they were a third of the CPU time of a conversion. On glibc this keeps freed
+// memory in one heap for reuse and backs the heap with transparent huge pages where the
+// system allows them on request (its "madvise" mode). Elsewhere it does nothing.
+// Call once, first thing in main(), before any thread starts.
+void tuneAllocatorForClips();
 
 } // namespace emotionize

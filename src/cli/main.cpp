@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
   using namespace emotionize;
-  keepFreedMemoryForReuse();
+  tuneAllocatorForClips();
   CLI::App app{"emotionize: turns neutral character animation (BVH, glTF) into emotional "
                "variants (glTF) with a period/segmentation report.",
                "emotionize"};
