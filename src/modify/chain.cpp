@@ -95,7 +95,7 @@ TimeWarp identityWarp(const Clip& clip) {
   return warp;
 }
 
-// `clipMeasurements` is null when the caller has not measured the input clip.
+// `clipMeasurements` is null when the caller has not measured (nor validated) the input clip.
 Result<EmotionResult> runChain(const Clip& clip, const HumanoidMapping& mapping,
                                const Segmentation& segmentation, const EmotionProfile& profile,
                                const ChainOptions& options,
@@ -108,8 +108,11 @@ Result<EmotionResult> runChain(const Clip& clip, const HumanoidMapping& mapping,
     return Error{"output fps", "expected 0 (the input's) or a positive number, got " +
                                    std::to_string(options.output_fps)};
   }
-  if (const auto problem = clip.validate()) {
-    return Error{clip.name, *problem};
+  // With measurements the caller has validated the clip (chain.hpp); not checked again.
+  if (clipMeasurements == nullptr) {
+    if (const auto problem = clip.validate()) {
+      return Error{clip.name, *problem};
+    }
   }
   if (Status status = checkSegmentation(segmentation, clip.frameCount()); !status) {
     return status.error();

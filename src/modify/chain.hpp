@@ -53,7 +53,10 @@ struct EmotionResult {
 
 // The same with the input clip's measurements already taken (measureClip(clip, mapping,
 // segmentation), emotion/measure.hpp): the measured report compares against them, so a caller
-// running several emotions over one clip measures the clip once.
+// running several emotions over one clip measures the clip once. Such a caller has also
+// validated the clip: here it must already pass Clip::validate(), which is not run again (it
+// reads every value, once per emotion), so an invalid clip is not reported. Other errors as
+// above.
 [[nodiscard]] Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
                                                  const Segmentation& segmentation,
                                                  const EmotionProfile& profile,

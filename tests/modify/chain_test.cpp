@@ -165,5 +165,24 @@ TEST(Chain, RejectsBadOptionsAndSegmentations) {
             "segmentation: periods end at frame 45, expected the clip's last frame 60");
 }
 
+TEST(Chain, PremeasuredOverloadEqualsTheOtherAndOnlyTheOtherValidates) {
+  const auto h = syntheticHumanoid();
+  const ClipMeasurements measured = measureClip(h.clip, h.mapping, h.segmentation);
+  const auto plain = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), {});
+  const auto premeasured =
+      applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), {}, measured);
+  ASSERT_TRUE(plain.ok() && premeasured.ok());
+  ASSERT_EQ(plain->clip.frames.size(), premeasured->clip.frames.size());
+  EXPECT_EQ(maxDifference(plain->clip, premeasured->clip), 0.0);
+  EXPECT_EQ(plain->report, premeasured->report);
+
+  Clip flipped = h.clip;
+  flipped.local(5, 0).rotation = -flipped.local(5, 0).rotation;
+  const auto invalid = applyEmotion(flipped, h.mapping, h.segmentation, strongProfile(), {});
+  ASSERT_FALSE(invalid.ok());
+  EXPECT_EQ(invalid.error().where, "synthetic");
+  EXPECT_NE(invalid.error().what.find("flips hemisphere"), std::string::npos);
+}
+
 } // namespace
 } // namespace emotionize
