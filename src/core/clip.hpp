@@ -14,6 +14,7 @@
 // start_time_s is kept so a glTF animation whose keys start at 1.5 s is written back at 1.5 s.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ struct Clip {
   void resizeFrames(int frameCount);
   // Flips quaternion signs so every joint's rotation track is hemisphere-continuous.
   void makeHemisphereContinuous();
+  // The same for the listed joints' tracks only (valid indices; repeats are harmless): equals
+  // the full pass when every other track is already continuous, e.g. after a modifier that
+  // changed only these joints of a valid clip.
+  void makeHemisphereContinuous(std::span<const int> joints);
 
   // A message naming the first broken rule (with frame and joint), or nothing when valid.
   [[nodiscard]] std::optional<std::string> validate() const;

@@ -110,11 +110,13 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
   }
   const std::vector<PivotBlend> blend =
       periodPivotBlend(segmentation.periods, clip.frameCount(), isLoop(clip));
+  std::vector<int> scaled;
   for (const RoleInfo& info : roleTable()) {
     const int joint = mapping.joint(info.role);
     const double factor = settings.scaleFor(info.role);
     if (joint >= 0 && joint < clip.jointCount() && factor != 1.0) {
       scaleJoint(clip, joint, segmentation.periods, blend, factor);
+      scaled.push_back(joint);
     }
   }
   const int hips = mapping.joint(Role::hips);
@@ -124,7 +126,8 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
     scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, blend,
                 settings.bounce_scale);
   }
-  clip.makeHemisphereContinuous();
+  // Only the scaled joints' rotations changed; the others' tracks are continuous already.
+  clip.makeHemisphereContinuous(scaled);
 }
 
 } // namespace emotionize

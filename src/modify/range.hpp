@@ -6,7 +6,8 @@
 // 2 doubles every swing. The hips' vertical position is scaled the same way about its period
 // mean height (bounce_scale), in model space along +Y (the clip's up).
 // Unmapped joints (fingers, props) and translations other than the hips' are untouched.
-// Rotations stay hemisphere-continuous.
+// Rotations stay hemisphere-continuous: `clip`'s tracks must be continuous (a valid clip), as
+// only the scaled joints are re-aligned.
 
 #include "core/clip.hpp"
 #include "emotion/profile.hpp"

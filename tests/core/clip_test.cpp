@@ -75,5 +75,32 @@ TEST(Pose, SamplingInterpolatesBetweenFrames) {
   EXPECT_FLOAT_EQ(pose[0].translation.x, 0.0F);
 }
 
+TEST(Clip, ContinuityForSomeJointsEqualsTheFullPassWhenTheOthersAreContinuous) {
+  Clip clip = twoJointClip();
+  clip.resizeFrames(5);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const float angle = glm::radians(100.0F * static_cast<float>(k));
+    clip.local(k, 0).rotation = glm::angleAxis(angle, glm::vec3(0, 0, 1)); // crosses 180 degrees
+    clip.local(k, 1).rotation = glm::angleAxis(angle, glm::vec3(0, 1, 0));
+  }
+  clip.local(2, 0).rotation = -clip.local(2, 0).rotation;
+  clip.local(3, 1).rotation = -clip.local(3, 1).rotation;
+  Clip tipFirst = clip;
+  const std::vector<int> tip = {1};
+  tipFirst.makeHemisphereContinuous(tip); // the root's track still flips
+  ASSERT_TRUE(tipFirst.validate().has_value());
+  EXPECT_NE(tipFirst.validate()->find("joint 'root'"), std::string::npos);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    EXPECT_EQ(tipFirst.local(k, 0).rotation, clip.local(k, 0).rotation) << "frame " << k;
+  }
+  const std::vector<int> root = {0, 0}; // a repeat changes nothing
+  tipFirst.makeHemisphereContinuous(root);
+  clip.makeHemisphereContinuous();
+  EXPECT_FALSE(clip.validate().has_value());
+  for (size_t i = 0; i < clip.frames.size(); ++i) {
+    EXPECT_EQ(tipFirst.frames[i].rotation, clip.frames[i].rotation) << "transform " << i;
+  }
+}
+
 } // namespace
 } // namespace emotionize

@@ -155,5 +155,23 @@ TEST(PeriodPivot, BlendsSymmetricallyAtBoundaries) {
   EXPECT_EQ(blend[15].period_b, 1);
 }
 
+TEST(Range, OnlyScaledJointsChangeAndLargeSwingsStayContinuous) {
+  const auto h = syntheticHumanoid(85.0F); // doubled to 170 degrees about the mean
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_A = 2.0;
+  settings.scale_B = 2.0;
+  settings.scale_C = 2.0;
+  applyRange(clip, h.mapping, h.segmentation, settings);
+  ASSERT_FALSE(clip.validate().has_value()) << *clip.validate();
+  Clip realigned = clip;
+  realigned.makeHemisphereContinuous();
+  EXPECT_EQ(maxDifference(realigned, clip), 0.0);
+  const int unmapped = clip.skeleton.find("headTop");
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    ASSERT_EQ(clip.local(k, unmapped).rotation, h.clip.local(k, unmapped).rotation);
+  }
+}
+
 } // namespace
 } // namespace emotionize
