@@ -8,21 +8,24 @@
 namespace emotionize {
 namespace {
 
-// One group's share of an offset on one joint.
-struct JointOffset {
+// One group's share of an offset on one side: the model-space rotation every joint with the
+// same key gets at a frame, computed once per frame.
+struct OffsetKey {
   int group = 0;
   double share = 1.0; // 1/n for a group spread over n joints
   Side side = Side::center;
+  bool operator==(const OffsetKey&) const = default;
 };
 
 struct JointPlan {
-  std::vector<JointOffset> offsets;
+  std::vector<int> offsets; // indices into the keys, applied in this order
 };
 
 std::vector<JointPlan> planOffsets(const Clip& clip, const HumanoidMapping& mapping,
-                                   const PostureSettings& settings,
+                                   const PostureSettings& settings, std::vector<OffsetKey>& keys,
                                    std::vector<std::vector<int>>& groupJoints) {
   std::vector<JointPlan> plan(static_cast<size_t>(clip.jointCount()));
+  keys.clear();
   groupJoints.assign(kPostureGroupCount, {});
   for (int g = 0; g < kPostureGroupCount; ++g) {
     const auto group = static_cast<PostureGroup>(g);
@@ -41,7 +44,12 @@ std::vector<JointPlan> planOffsets(const Clip& clip, const HumanoidMapping& mapp
     const bool sided = roleInfo(mapped.front()).side != Side::center;
     const double share = sided ? 1.0 : 1.0 / static_cast<double>(mapped.size());
     for (const Role role : mapped) {
-      plan[mapping.joint(role)].offsets.push_back({g, share, roleInfo(role).side});
+      const OffsetKey key{g, share, roleInfo(role).side};
+      auto found = std::find(keys.begin(), keys.end(), key);
+      if (found == keys.end()) {
+        found = keys.insert(keys.end(), key);
+      }
+      plan[mapping.joint(role)].offsets.push_back(static_cast<int>(found - keys.begin()));
     }
   }
   return plan;
@@ -78,6 +86,25 @@ std::vector<int> compensationAnchors(const Clip& clip, const PostureSettings& se
   return anchor;
 }
 
+// The joints the frame loop visits, in index order (parents first): those whose local
+// rotation it rewrites and all their ancestors, whose model orientations it reads (an anchor
+// is an ancestor too). No other joint changes, and nothing reads their orientations.
+std::vector<int> visitedJoints(const Skeleton& skeleton, const std::vector<int>& rewritten) {
+  std::vector<bool> visit(static_cast<size_t>(skeleton.size()), false);
+  for (const int joint : rewritten) {
+    for (int j = joint; j >= 0 && !visit[j]; j = skeleton.parents[j]) {
+      visit[j] = true;
+    }
+  }
+  std::vector<int> joints;
+  for (int j = 0; j < skeleton.size(); ++j) {
+    if (visit[j]) {
+      joints.push_back(j);
+    }
+  }
+  return joints;
+}
+
 } // namespace
 
 glm::quat postureRotation(const PostureOffset& offset, Side side, const glm::vec3& right,
@@ -107,15 +134,29 @@ void applyPosture(Clip& clip, const HumanoidMapping& mapping, const PostureSetti
   if (identity || clip.frameCount() == 0) {
     return;
   }
+  std::vector<OffsetKey> keys;
   std::vector<std::vector<int>> groupJoints;
-  const std::vector<JointPlan> plan = planOffsets(clip, mapping, settings, groupJoints);
+  const std::vector<JointPlan> plan = planOffsets(clip, mapping, settings, keys, groupJoints);
   const std::vector<int> anchor = compensationAnchors(clip, settings, groupJoints);
+  std::vector<int> rewritten;
+  for (int j = 0; j < clip.jointCount(); ++j) {
+    if (!plan[j].offsets.empty() || anchor[j] != -2) {
+      rewritten.push_back(j);
+    }
+  }
+  const std::vector<int> visited = visitedJoints(clip.skeleton, rewritten);
   const std::vector<FrameAxes> axes = characterAxesOverTime(clip, mapping);
   const int count = clip.jointCount();
   std::vector<glm::quat> original(static_cast<size_t>(count));
   std::vector<glm::quat> changed(static_cast<size_t>(count));
+  std::vector<glm::quat> keyRotation(keys.size());
   for (int k = 0; k < clip.frameCount(); ++k) {
-    for (int j = 0; j < count; ++j) {
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const glm::quat full = postureRotation(settings.groups[keys[i].group], keys[i].side,
+                                             axes[k].right, axes[k].up, axes[k].forward);
+      keyRotation[i] = scaleRotationAbout(full, glm::quat(1, 0, 0, 0), keys[i].share);
+    }
+    for (const int j : visited) {
       const int parent = clip.skeleton.parents[j];
       glm::quat& local = clip.local(k, j).rotation;
       const glm::quat parentOriginal = parent >= 0 ? original[parent] : glm::quat(1, 0, 0, 0);
@@ -129,19 +170,18 @@ void applyPosture(Clip& clip, const HumanoidMapping& mapping, const PostureSetti
             a >= 0 ? changed[a] * glm::inverse(original[a]) : glm::quat(1, 0, 0, 0);
         model = above * original[j];
       }
-      for (const JointOffset& offset : plan[j].offsets) {
-        const glm::quat full = postureRotation(settings.groups[offset.group], offset.side,
-                                               axes[k].right, axes[k].up, axes[k].forward);
-        model = scaleRotationAbout(full, glm::quat(1, 0, 0, 0), offset.share) * model;
+      for (const int key : plan[j].offsets) {
+        model = keyRotation[key] * model;
       }
       changed[j] = glm::normalize(model);
       if (plan[j].offsets.empty() && anchor[j] == -2) {
-        continue; // below an unchanged parent or inheriting: the local rotation stays
+        continue; // an ancestor of a rewritten joint, unchanged itself: the local rotation stays
       }
       local = glm::normalize(glm::inverse(parentChanged) * changed[j]);
     }
   }
-  clip.makeHemisphereContinuous();
+  // Only the rewritten joints changed; the others' tracks are continuous already.
+  clip.makeHemisphereContinuous(rewritten);
 }
 
 } // namespace emotionize

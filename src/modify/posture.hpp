@@ -9,6 +9,8 @@
 // chain turns by M whatever the joint count. With compensate_children, each joint directly
 // below the group keeps its original model orientation relative to the unchanged part of the
 // body above the group (the thesis's Orientation_child · Mod⁻¹). Translations are untouched.
+// `clip`'s rotation tracks must be hemisphere-continuous (a valid clip); the output's are too
+// (only the joints whose rotation changed are re-aligned).
 
 #include "core/clip.hpp"
 #include "emotion/profile.hpp"

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/pose.hpp"
 #include "modify/posture.hpp"
 #include "modify/synthetic_humanoid.hpp"
@@ -133,6 +135,55 @@ TEST(Posture, OffsetTurnsWithTheCharactersHeading) {
   const glm::vec3 d = modelPosition(clip, 60, top) - modelPosition(clip, 60, head);
   EXPECT_NEAR(glm::degrees(std::atan2(d.x, d.y)), 10.0F, 1e-2F);
   EXPECT_NEAR(d.z, 0.0F, 1e-5F);
+}
+
+TEST(Posture, OnlyTheGroupsAndCompensatedChildrenChangeAndTracksStayContinuous) {
+  // The body turns (hips yaw) so the compensation reads the hips, the spine's anchor.
+  const auto h = syntheticHumanoid();
+  Clip input = h.clip;
+  const int hips = h.mapping.joint(Role::hips);
+  for (int k = 0; k < input.frameCount(); ++k) {
+    const float yaw = 200.0F * static_cast<float>(k) / 60.0F; // past 180: w changes sign
+    input.local(k, hips).rotation = glm::angleAxis(glm::radians(yaw), glm::vec3(0, 1, 0));
+  }
+  input.makeHemisphereContinuous();
+  Clip clip = input;
+  PostureSettings settings;
+  settings[PostureGroup::spine].pitch_deg = 15.0;
+  settings[PostureGroup::spine].compensate_children = true;
+  applyPosture(clip, h.mapping, settings);
+  ASSERT_FALSE(clip.validate().has_value()) << *clip.validate();
+  Clip realigned = clip;
+  realigned.makeHemisphereContinuous();
+  EXPECT_EQ(maxDifference(realigned, clip), 0.0);
+  const std::vector<int> rewritten = {
+      h.mapping.joint(Role::spine),        h.mapping.joint(Role::chest),
+      h.mapping.joint(Role::upperChest),   h.mapping.joint(Role::neck),
+      h.mapping.joint(Role::leftShoulder), h.mapping.joint(Role::rightShoulder)};
+  for (int j = 0; j < clip.jointCount(); ++j) {
+    if (std::find(rewritten.begin(), rewritten.end(), j) != rewritten.end()) {
+      continue;
+    }
+    for (int k = 0; k < clip.frameCount(); ++k) {
+      ASSERT_EQ(clip.local(k, j).rotation, input.local(k, j).rotation)
+          << clip.skeleton.names[j] << " frame " << k;
+    }
+  }
+  // The compensated children keep their model orientation (the hips, above the group, did not
+  // change).
+  for (const Role child : {Role::neck, Role::leftShoulder}) {
+    const int joint = h.mapping.joint(child);
+    for (const int k : {0, 30, 60}) {
+      EXPECT_LT(test::quatDistance(modelPose(clip, k)[joint].rotation,
+                                   modelPose(input, k)[joint].rotation),
+                1e-5F)
+          << roleName(child) << " frame " << k;
+    }
+  }
+  const int chest = h.mapping.joint(Role::upperChest);
+  EXPECT_GT(
+      test::quatDistance(modelPose(clip, 30)[chest].rotation, modelPose(input, 30)[chest].rotation),
+      0.1F);
 }
 
 } // namespace
