@@ -65,14 +65,24 @@ float restPoseExtent(const Skeleton& skeleton) {
 }
 
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out) {
+  out.resize(clip.jointCount());
+  sampleLocalPose(clip, frame, std::span<Transform>(out));
+}
+
+void sampleLocalPose(const Clip& clip, double frame, std::span<Transform> out) {
   const int last = clip.frameCount() - 1;
   const double clamped = std::clamp(frame, 0.0, static_cast<double>(last));
   const int k0 = std::min(static_cast<int>(std::floor(clamped)), last);
   const int k1 = std::min(k0 + 1, last);
   const auto t = static_cast<float>(clamped - k0);
-  out.resize(clip.jointCount());
-  for (int j = 0; j < clip.jointCount(); ++j) {
-    out[j] = t == 0.0F ? clip.local(k0, j) : interpolate(clip.local(k0, j), clip.local(k1, j), t);
+  const std::span<const Transform> a = framePose(clip, k0);
+  if (t == 0.0F) {
+    std::copy(a.begin(), a.end(), out.begin());
+    return;
+  }
+  const std::span<const Transform> b = framePose(clip, k1);
+  for (size_t j = 0; j < a.size(); ++j) {
+    out[j] = interpolate(a[j], b[j], t);
   }
 }
 

@@ -37,5 +37,7 @@ void localToModel(const Skeleton& skeleton, std::span<const Transform> local,
 // The local pose at `frame` (fractional, in frames since the clip's start), interpolating
 // between the neighbouring samples; clamped to the clip's range.
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out);
+// The same written into `out`, which holds jointCount() transforms (e.g. a frame of a clip).
+void sampleLocalPose(const Clip& clip, double frame, std::span<Transform> out);
 
 } // namespace emotionize

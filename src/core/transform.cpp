@@ -39,14 +39,6 @@ Transform transformFromMatrix(const glm::mat4& m) {
   return out;
 }
 
-Transform interpolate(const Transform& a, const Transform& b, float t) {
-  Transform out;
-  out.translation = glm::mix(a.translation, b.translation, t);
-  out.scale = glm::mix(a.scale, b.scale, t);
-  out.rotation = glm::normalize(glm::slerp(a.rotation, alignHemisphere(b.rotation, a.rotation), t));
-  return out;
-}
-
 float angleBetween(const glm::quat& a, const glm::quat& b) {
   const float d = std::min(1.0F, std::abs(glm::dot(a, b)));
   return 2.0F * std::acos(d);

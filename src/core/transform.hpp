@@ -53,8 +53,14 @@ inline glm::vec3 Transform::apply(const glm::vec3& point) const {
 [[nodiscard]] Transform transformFromMatrix(const glm::mat4& m);
 
 // Interpolation between two poses: lerp for translation and scale, shortest-arc slerp for
-// rotation.
-[[nodiscard]] Transform interpolate(const Transform& a, const Transform& b, float t);
+// rotation. Inline: resampling runs it per joint and frame.
+[[nodiscard]] inline Transform interpolate(const Transform& a, const Transform& b, float t) {
+  Transform out;
+  out.translation = glm::mix(a.translation, b.translation, t);
+  out.scale = glm::mix(a.scale, b.scale, t);
+  out.rotation = glm::normalize(glm::slerp(a.rotation, alignHemisphere(b.rotation, a.rotation), t));
+  return out;
+}
 
 // Angle in radians of the rotation between two unit quaternions, in [0, pi].
 [[nodiscard]] float angleBetween(const glm::quat& a, const glm::quat& b);

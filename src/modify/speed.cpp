@@ -118,11 +118,11 @@ Clip resampleClip(const Clip& clip, const TimeWarp& warp) {
   out.skeleton = clip.skeleton;
   out.fps = warp.output_fps;
   out.start_time_s = clip.start_time_s;
-  out.frames.reserve(warp.source_frame.size() * static_cast<size_t>(clip.jointCount()));
-  std::vector<Transform> pose;
-  for (const double source : warp.source_frame) {
-    sampleLocalPose(clip, source, pose);
-    out.frames.insert(out.frames.end(), pose.begin(), pose.end());
+  const auto joints = static_cast<size_t>(clip.jointCount());
+  out.frames.resize(warp.source_frame.size() * joints);
+  for (size_t i = 0; i < warp.source_frame.size(); ++i) {
+    sampleLocalPose(clip, warp.source_frame[i],
+                    std::span<Transform>(out.frames).subspan(i * joints, joints));
   }
   out.makeHemisphereContinuous();
   return out;

@@ -102,5 +102,24 @@ TEST(Clip, ContinuityForSomeJointsEqualsTheFullPassWhenTheOthersAreContinuous) {
   }
 }
 
+TEST(Pose, SamplingIntoAFrameEqualsSamplingIntoAVector) {
+  Clip clip = twoJointClip();
+  clip.local(1, 0).translation = {2.0F, 0.0F, 0.0F};
+  clip.local(2, 1).rotation = glm::angleAxis(glm::radians(60.0F), glm::vec3(0, 1, 0));
+  std::vector<Transform> expected;
+  std::vector<Transform> frame(2);
+  for (const double at : {0.0, 0.25, 1.0, 1.5, 2.0, 7.0}) {
+    sampleLocalPose(clip, at, expected);
+    sampleLocalPose(clip, at, std::span<Transform>(frame));
+    for (size_t j = 0; j < frame.size(); ++j) {
+      EXPECT_EQ(frame[j].translation, expected[j].translation) << at;
+      EXPECT_EQ(frame[j].rotation, expected[j].rotation) << at;
+    }
+  }
+  sampleLocalPose(clip, 1.5, std::span<Transform>(frame));
+  const Transform mid = interpolate(clip.local(1, 1), clip.local(2, 1), 0.5F);
+  EXPECT_EQ(frame[1].rotation, mid.rotation);
+}
+
 } // namespace
 } // namespace emotionize
