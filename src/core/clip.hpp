@@ -49,9 +49,9 @@ struct Clip {
   void resizeFrames(int frameCount);
   // Flips quaternion signs so every joint's rotation track is hemisphere-continuous.
   void makeHemisphereContinuous();
-  // The same for some joints only: after a pass that changed just these joints' rotations of
-  // a continuous clip, it restores continuity at a fraction of the cost. -1 entries are
-  // ignored.
+  // The same for the listed joints' tracks only (-1 entries, unmapped roles, are ignored;
+  // repeats are harmless): equals the full pass when every other track is already continuous,
+  // e.g. after a modifier that changed only these joints of a valid clip.
   void makeHemisphereContinuous(std::span<const int> joints);
 
   // A message naming the first broken rule (with frame and joint), or nothing when valid.

@@ -156,10 +156,20 @@ Transform sampleJoint(const Clip& clip, const SamplePair& at, int joint) {
 } // namespace
 
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out) {
-  const SamplePair at = samplePair(clip, frame);
   out.resize(clip.jointCount());
-  for (int j = 0; j < clip.jointCount(); ++j) {
-    out[j] = sampleJoint(clip, at, j);
+  sampleLocalPose(clip, frame, std::span<Transform>(out));
+}
+
+void sampleLocalPose(const Clip& clip, double frame, std::span<Transform> out) {
+  const SamplePair at = samplePair(clip, frame);
+  const std::span<const Transform> a = framePose(clip, at.k0);
+  if (at.t == 0.0F) {
+    std::copy(a.begin(), a.end(), out.begin());
+    return;
+  }
+  const std::span<const Transform> b = framePose(clip, at.k1);
+  for (size_t j = 0; j < a.size(); ++j) {
+    out[j] = interpolate(a[j], b[j], at.t);
   }
 }
 

@@ -59,6 +59,8 @@ void ancestorsToModel(const Skeleton& skeleton, std::span<const Transform> local
 // The local pose at `frame` (fractional, in frames since the clip's start), interpolating
 // between the neighbouring samples; clamped to the clip's range.
 void sampleLocalPose(const Clip& clip, double frame, std::vector<Transform>& out);
+// The same written into `out`, which holds jointCount() transforms (e.g. a frame of a clip).
+void sampleLocalPose(const Clip& clip, double frame, std::span<Transform> out);
 
 // The same for the joints of `subset` only: out[j] for j in subset.joints(); the other entries
 // are left as they were. `out` is resized to the clip's joint count.
