@@ -33,21 +33,34 @@ size_t GltfBuffer::append(std::span<const unsigned char> bytes, size_t residue) 
   return offset;
 }
 
-int GltfBuffer::addView(std::span<const unsigned char> bytes, int target) {
+size_t GltfBuffer::appendZeros(size_t size) {
+  const size_t offset = (bytes_.size() + 3) / 4 * 4;
+  bytes_.resize(offset + size, 0);
+  return offset;
+}
+
+int GltfBuffer::addView(size_t offset, size_t length, int target) {
   tg::BufferView view;
   view.buffer = 0;
-  view.byteOffset = append(bytes);
-  view.byteLength = bytes.size();
+  view.byteOffset = offset;
+  view.byteLength = length;
   view.target = target;
   model_.bufferViews.push_back(std::move(view));
   return static_cast<int>(model_.bufferViews.size()) - 1;
 }
 
+int GltfBuffer::addView(std::span<const unsigned char> bytes, int target) {
+  return addView(append(bytes), bytes.size(), target);
+}
+
+int GltfBuffer::addFloatAccessor(int view, int type, size_t count) {
+  return addAccessor(model_, view, TINYGLTF_COMPONENT_TYPE_FLOAT, type, count);
+}
+
 int GltfBuffer::addFloats(std::span<const float> values, int type, Bounds bounds, int target) {
   const auto components = static_cast<size_t>(tg::GetNumComponentsInType(type));
   const size_t count = values.size() / components;
-  const int view = addView(asBytes(values), target);
-  const int index = addAccessor(model_, view, TINYGLTF_COMPONENT_TYPE_FLOAT, type, count);
+  const int index = addFloatAccessor(addView(asBytes(values), target), type, count);
   if (bounds == withMinMax) {
     tg::Accessor& accessor = model_.accessors[index];
     accessor.minValues.assign(components, std::numeric_limits<double>::infinity());

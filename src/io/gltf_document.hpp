@@ -7,7 +7,9 @@
 // the accessors inside stay aligned); animation and skin data views carry no target and no
 // byteStride; vertex attribute views target ARRAY_BUFFER and index views ELEMENT_ARRAY_BUFFER.
 
+#include <array>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -30,8 +32,15 @@ public:
   // Appends bytes as a new buffer view of buffer 0 and returns the view's index.
   int addView(std::span<const unsigned char> bytes, int target = 0);
 
+  // Room for `bytes` more bytes, so that appending them moves nothing already written.
+  void reserve(size_t bytes) { bytes_.reserve(bytes_.size() + bytes); }
+
   // Float accessors of `type` (TINYGLTF_TYPE_SCALAR, VEC3, VEC4, MAT4), each in its own view.
   int addFloats(std::span<const float> values, int type, Bounds bounds, int target = 0);
+  // The same without min/max or target, for `count` elements that element(i) gives as
+  // std::array<float, 3> (VEC3) or std::array<float, 4> (VEC4): each is written straight into
+  // the buffer, with no array of all values in between.
+  template <class Element> int addFloats(size_t count, Element element);
   // JOINTS_0 with one joint per vertex (weight on component 0): UNSIGNED_BYTE when the skin
   // has at most 256 joints, else UNSIGNED_SHORT.
   int addJoints(std::span<const std::uint16_t> joints, int skinJointCount);
@@ -43,9 +52,29 @@ public:
   void finish();
 
 private:
+  // Appends `size` zero bytes at a 4-byte boundary; returns their offset.
+  size_t appendZeros(size_t size);
+  // A view of bytes already appended, and a float accessor over all of it.
+  int addView(size_t offset, size_t length, int target);
+  int addFloatAccessor(int view, int type, size_t count);
+
   tinygltf::Model& model_;
   std::vector<unsigned char> bytes_;
 };
+
+template <class Element> int GltfBuffer::addFloats(size_t count, Element element) {
+  using Value = decltype(element(size_t{0}));
+  constexpr size_t components = std::tuple_size_v<Value>;
+  static_assert(components == 3 || components == 4);
+  const size_t offset = appendZeros(count * sizeof(Value));
+  unsigned char* out = bytes_.data() + offset;
+  for (size_t i = 0; i < count; ++i) {
+    const Value value = element(i);
+    std::memcpy(out + i * sizeof(Value), value.data(), sizeof(Value));
+  }
+  const int view = addView(offset, count * sizeof(Value), 0);
+  return addFloatAccessor(view, components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, count);
+}
 
 // The node's local transform: its matrix decomposed, or its TRS with glTF's defaults.
 [[nodiscard]] Transform nodeTransform(const tinygltf::Node& node);

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
 #include <string>
 
 #include "core/pose.hpp"
@@ -43,34 +44,34 @@ const char* pathName(TrackPath path) {
   return "";
 }
 
-bool leavesRest(const Clip& clip, int joint, TrackPath path, const Transform& rest) {
-  for (int k = 0; k < clip.frameCount(); ++k) {
+// Which of the joint's translation, rotation and scale (kPaths order) leave `rest` at some
+// frame: one pass over the frames, which stops once all three have.
+std::array<bool, 3> leavesRest(const Clip& clip, int joint, const Transform& rest) {
+  std::array<bool, 3> leaves{false, false, false};
+  const int frames = clip.frameCount();
+  for (int k = 0; k < frames && !(leaves[0] && leaves[1] && leaves[2]); ++k) {
     const Transform& local = clip.local(k, joint);
-    const bool same = path == TrackPath::translation
-                          ? nearlyEqual(local.translation, rest.translation)
-                      : path == TrackPath::rotation ? nearlyEqual(local.rotation, rest.rotation)
-                                                    : nearlyEqual(local.scale, rest.scale);
-    if (!same) {
-      return true;
-    }
+    leaves[0] = leaves[0] || !nearlyEqual(local.translation, rest.translation);
+    leaves[1] = leaves[1] || !nearlyEqual(local.rotation, rest.rotation);
+    leaves[2] = leaves[2] || !nearlyEqual(local.scale, rest.scale);
   }
-  return false;
+  return leaves;
 }
 
-std::vector<float> trackValues(const Clip& clip, int joint, TrackPath path) {
-  std::vector<float> values;
-  values.reserve(static_cast<size_t>(clip.frameCount()) * 4);
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    const Transform& local = clip.local(k, joint);
-    if (path == TrackPath::rotation) {
-      const std::array<float, 4> xyzw = quatToXyzw(glm::normalize(local.rotation));
-      values.insert(values.end(), xyzw.begin(), xyzw.end());
-    } else {
-      const glm::vec3& v = path == TrackPath::translation ? local.translation : local.scale;
-      values.insert(values.end(), {v.x, v.y, v.z});
-    }
+// The track's values as a new accessor, written straight into the buffer.
+int addTrack(GltfBuffer& buffer, const Clip& clip, int joint, TrackPath path) {
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  const auto local = [&](size_t k) -> const Transform& {
+    return clip.local(static_cast<int>(k), joint);
+  };
+  if (path == TrackPath::rotation) {
+    return buffer.addFloats(
+        frames, [&](size_t k) { return quatToXyzw(glm::normalize(local(k).rotation)); });
   }
-  return values;
+  return buffer.addFloats(frames, [&](size_t k) {
+    const glm::vec3& v = path == TrackPath::translation ? local(k).translation : local(k).scale;
+    return std::array<float, 3>{v.x, v.y, v.z};
+  });
 }
 
 // Appends the clip's transform channels to `animation` (which may already hold channels, such
@@ -87,10 +88,10 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
     if (node.skin >= 0 && node.children.empty()) {
       continue; // a skinned mesh ignores its node's transform, and nothing hangs below it
     }
-    const Transform rest = nodeTransform(node);
-    for (const TrackPath path : kPaths) {
-      if (leavesRest(clip, joint, path, rest)) {
-        tracks.push_back({joint, path});
+    const std::array<bool, 3> leaves = leavesRest(clip, joint, nodeTransform(node));
+    for (size_t p = 0; p < leaves.size(); ++p) {
+      if (leaves[p]) {
+        tracks.push_back({joint, kPaths[p]});
       }
     }
   }
@@ -101,9 +102,15 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
     return;
   }
 
-  std::vector<float> times(static_cast<size_t>(clip.frameCount()));
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    times[k] = static_cast<float>(clip.timeOf(k));
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  size_t floats = frames; // the times, then every track
+  for (const Track& track : tracks) {
+    floats += frames * (track.path == TrackPath::rotation ? 4 : 3);
+  }
+  buffer.reserve(floats * sizeof(float));
+  std::vector<float> times(frames);
+  for (size_t k = 0; k < frames; ++k) {
+    times[k] = static_cast<float>(clip.timeOf(static_cast<int>(k)));
   }
   const int timeAccessor = buffer.addFloats(times, TINYGLTF_TYPE_SCALAR, GltfBuffer::withMinMax);
 
@@ -112,11 +119,9 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
     if (!model.nodes[node].matrix.empty()) {
       setNodeTransform(model.nodes[node], nodeTransform(model.nodes[node]));
     }
-    const int type = track.path == TrackPath::rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
     tg::AnimationSampler sampler;
     sampler.input = timeAccessor;
-    sampler.output = buffer.addFloats(trackValues(clip, track.joint, track.path), type,
-                                      GltfBuffer::withoutMinMax);
+    sampler.output = addTrack(buffer, clip, track.joint, track.path);
     sampler.interpolation = "LINEAR";
     tg::AnimationChannel channel;
     channel.sampler = static_cast<int>(animation.samplers.size());
@@ -316,14 +321,57 @@ void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool b
   addSkinsAndBody(model, buffer, clips, bodyMesh);
 }
 
+// An output stream buffer that appends to a byte vector, so tinygltf writes the file's bytes
+// straight into the vector encodeGltf returns.
+class ByteSink : public std::streambuf {
+public:
+  explicit ByteSink(std::vector<unsigned char>& bytes) : bytes_(bytes) {}
+
+protected:
+  std::streamsize xsputn(const char* text, std::streamsize count) override {
+    const auto* first = reinterpret_cast<const unsigned char*>(text);
+    bytes_.insert(bytes_.end(), first, first + count);
+    return count;
+  }
+  int_type overflow(int_type c) override {
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      bytes_.push_back(static_cast<unsigned char>(traits_type::to_char_type(c)));
+    }
+    return traits_type::not_eof(c);
+  }
+
+private:
+  std::vector<unsigned char>& bytes_;
+};
+
+// Room for the whole file, so that it is not moved while it grows: the buffers (as base64 text
+// in a .gltf) and an allowance for the JSON text; more is only slower, not wrong.
+size_t expectedFileSize(const tg::Model& model, bool binary) {
+  size_t data = 0;
+  for (const tg::Buffer& buffer : model.buffers) {
+    data += binary ? buffer.data.size() : (buffer.data.size() + 2) / 3 * 4;
+  }
+  const size_t objects = model.accessors.size() + model.bufferViews.size() + model.nodes.size() +
+                         model.meshes.size() + model.materials.size() + model.images.size() +
+                         model.textures.size() + model.skins.size();
+  size_t channels = 0;
+  for (const tg::Animation& animation : model.animations) {
+    channels += animation.channels.size() + animation.samplers.size();
+  }
+  return data + 4096 + 256 * (objects + channels);
+}
+
 Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer container) {
   model.asset.version = "2.0";
   model.asset.generator = std::string("emotionize ") + EMOTIONIZE_VERSION;
   tg::TinyGLTF gltf;
   // Images are never decoded: a null writer makes tinygltf keep each image's uri or bufferView.
   gltf.SetImageWriter(nullptr, nullptr);
-  std::ostringstream stream;
   const bool binary = container == GltfContainer::glb;
+  std::vector<unsigned char> bytes;
+  bytes.reserve(expectedFileSize(model, binary));
+  ByteSink sink(bytes);
+  std::ostream stream(&sink);
   try {
     if (!gltf.WriteGltfSceneToStream(&model, stream, !binary, binary)) {
       return Error{"", "tinygltf could not serialize the document"};
@@ -332,8 +380,7 @@ Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer con
     return Error{"",
                  std::string("cannot serialize the document (names must be UTF-8): ") + e.what()};
   }
-  const std::string text = std::move(stream).str();
-  return std::vector<unsigned char>(text.begin(), text.end());
+  return bytes;
 }
 
 bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {

@@ -151,6 +151,38 @@ TEST(GltfWriter, ConstantTracksArePrunedAndMovingOnesKept) {
   }
 }
 
+// The pruning pass looks at all three paths at once and stops early: each path must still be
+// kept exactly when some frame (here the last ones) leaves the rest by more than 1e-6.
+TEST(GltfWriter, EachPathLeavingRestLateIsKeptWithItsValues) {
+  Clip clip = threeJointClip();
+  clip.local(4, 2).translation.x = 3e-6F;  // head: translation leaves at the last frame only
+  clip.local(3, 2).scale.y = 1.0F + 3e-6F; // head: scale leaves at frame 3 only
+  clip.local(2, 2).rotation = glm::angleAxis(1e-3F, glm::vec3(0, 0, 1)); // rotation at frame 2
+  clip.local(4, 1).translation.y += 5e-7F; // spine: a translation within the tolerance
+  const Result<tinygltf::Model> model = encodeAndParse({clip});
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  const tinygltf::Animation& animation = model->animations[0];
+  std::vector<std::pair<int, std::string>> targets;
+  for (const tinygltf::AnimationChannel& channel : animation.channels) {
+    targets.emplace_back(channel.target_node, channel.target_path);
+  }
+  EXPECT_EQ(
+      targets,
+      (std::vector<std::pair<int, std::string>>{
+          {0, "translation"}, {1, "rotation"}, {2, "translation"}, {2, "rotation"}, {2, "scale"}}));
+  ASSERT_EQ(animation.samplers.size(), 5U);
+  const std::vector<float> translation = floats(*model, animation.samplers[2].output);
+  const std::vector<float> scale = floats(*model, animation.samplers[4].output);
+  ASSERT_EQ(translation.size(), 15U);
+  ASSERT_EQ(scale.size(), 15U);
+  for (int k = 0; k < 5; ++k) {
+    const Transform& local = clip.local(k, 2);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(translation[k * 3 + c], local.translation[c]) << "frame " << k;
+      EXPECT_EQ(scale[k * 3 + c], local.scale[c]) << "frame " << k;
+    }
+  }
+}
 TEST(GltfWriter, SamplersShareOneTimeAccessorWithMinMax) {
   const Result<tinygltf::Model> model = encodeAndParse({threeJointClip()});
   ASSERT_TRUE(model.ok()) << model.error().message();
