@@ -79,7 +79,8 @@ bool keepsItsOffset(const Skeleton& skeleton, std::span<const Clip> clips, int j
 
 } // namespace
 
-BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips) {
+BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips,
+                       const std::vector<bool>& keptOffsets) {
   std::vector<Transform> model;
   localToModel(skeleton, skeleton.rest, model);
   BodyMesh mesh;
@@ -90,7 +91,9 @@ BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips) {
     }
     const glm::vec3 head = model[parent].translation;
     const glm::vec3 tail = model[joint].translation;
-    if (glm::length(tail - head) > kMinBoneLength_m && keepsItsOffset(skeleton, clips, joint)) {
+    const bool known = static_cast<size_t>(joint) < keptOffsets.size() && keptOffsets[joint];
+    if (glm::length(tail - head) > kMinBoneLength_m &&
+        (known || keepsItsOffset(skeleton, clips, joint))) {
       addCapsule(mesh, head, tail, static_cast<std::uint16_t>(parent));
     }
   }

@@ -29,7 +29,10 @@ struct BodyMesh {
 };
 
 // Bones of `skeleton`, whose motion the clips give (every clip has this skeleton). Empty when
-// there is no bone.
-[[nodiscard]] BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips);
+// there is no bone. keptOffsets[j] (when given) tells that the caller already knows joint j's
+// offset stays within 1 cm of its rest offset in every frame of every clip, so the frames are
+// not searched again for it.
+[[nodiscard]] BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips,
+                                     const std::vector<bool>& keptOffsets = {});
 
 } // namespace emotionize

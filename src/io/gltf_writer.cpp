@@ -74,14 +74,15 @@ int addTrack(GltfBuffer& buffer, const Clip& clip, int joint, TrackPath path) {
   });
 }
 
-// Appends the clip's transform channels to `animation` (which may already hold channels, such
-// as kept morph-weights channels). Joint j drives node jointNode[j].
-void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
-                     const std::vector<int>& jointNode, tg::Animation& animation) {
-  struct Track {
-    int joint;
-    TrackPath path;
-  };
+struct Track {
+  int joint;
+  TrackPath path;
+};
+
+// The tracks of the clip that leave their node's own transform, in joint and kPaths order.
+// Joint j drives node jointNode[j]; `animation` is the one the tracks will join.
+std::vector<Track> movingTracks(const tg::Model& model, const Clip& clip,
+                                const std::vector<int>& jointNode, const tg::Animation& animation) {
   std::vector<Track> tracks;
   for (int joint = 0; joint < clip.jointCount(); ++joint) {
     const tg::Node& node = model.nodes[jointNode[joint]];
@@ -98,10 +99,17 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
   if (tracks.empty() && animation.channels.empty()) {
     tracks.push_back({0, TrackPath::rotation}); // glTF requires at least one channel
   }
+  return tracks;
+}
+
+// Appends the tracks as channels of `animation` (which may already hold channels, such as kept
+// morph-weights channels), with one time accessor shared by their samplers.
+void addChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
+                 const std::vector<Track>& tracks, const std::vector<int>& jointNode,
+                 tg::Animation& animation) {
   if (tracks.empty()) {
     return;
   }
-
   const auto frames = static_cast<size_t>(clip.frameCount());
   size_t floats = frames; // the times, then every track
   for (const Track& track : tracks) {
@@ -253,14 +261,26 @@ void addBodyMesh(tg::Model& model, GltfBuffer& buffer, const BodyMesh& body, int
 }
 
 // One skin per root of the skeleton (a skin's joints must share a root) over that root's
-// joints, and unless !bodyMesh the part of the body those joints carry.
+// joints, and unless !bodyMesh the part of the body those joints carry. tracks[i] are clip i's
+// moving tracks.
 void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip>& clips,
-                     bool bodyMesh) {
+                     const std::vector<std::vector<Track>>& tracks, bool bodyMesh) {
   const Skeleton& skeleton = clips[0].skeleton;
   std::vector<Transform> modelRest;
   localToModel(skeleton, skeleton.rest, modelRest);
-  const BodyMesh body =
-      bodyMesh && skeleton.size() <= 65536 ? buildBodyMesh(skeleton, clips) : BodyMesh{};
+  // A joint without a translation track stays within 1e-6 of its rest translation (the node's
+  // own) in every frame, so well within the body's 1 cm: no need to test its offset again.
+  std::vector<bool> keptOffsets(skeleton.size(), true);
+  for (const std::vector<Track>& clipTracks : tracks) {
+    for (const Track& track : clipTracks) {
+      if (track.path == TrackPath::translation) {
+        keptOffsets[track.joint] = false;
+      }
+    }
+  }
+  const BodyMesh body = bodyMesh && skeleton.size() <= 65536
+                            ? buildBodyMesh(skeleton, clips, keptOffsets)
+                            : BodyMesh{};
   const int roots =
       static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
   std::vector<int> rootOf(skeleton.size(), -1);
@@ -300,10 +320,8 @@ void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Cli
   }
 }
 
-// A document for clips without a source: a node per joint, a skin, maybe a body.
-void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool bodyMesh) {
-  const Skeleton& skeleton = clips[0].skeleton;
-  tg::Model& model = buffer.model();
+// The nodes of a document for clips without a source: a node per joint, in one scene.
+void addSkeletonNodes(tg::Model& model, const Skeleton& skeleton) {
   model.scenes.emplace_back();
   model.defaultScene = 0;
   for (int joint = 0; joint < skeleton.size(); ++joint) {
@@ -318,7 +336,6 @@ void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool b
       model.nodes[parent].children.push_back(joint);
     }
   }
-  addSkinsAndBody(model, buffer, clips, bodyMesh);
 }
 
 // An output stream buffer that appends to a byte vector, so tinygltf writes the file's bytes
@@ -404,6 +421,7 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
   GltfBuffer buffer(model);
   std::vector<tg::Animation> animations;
   std::vector<int> jointNode;
+  std::vector<std::vector<Track>> tracks(clips.size());
   if (source != nullptr) {
     Result<std::vector<tg::Animation>> kept = rewriteSourceDocument(*source, clips, buffer);
     if (!kept.ok()) {
@@ -412,15 +430,24 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
     animations = std::move(kept.value());
     jointNode = source->joint_node;
   } else {
-    skeletonDocument(clips, buffer, options.body_mesh);
+    // Tracks first: the body mesh uses them. Skeleton nodes have no matrix, so writing a clip's
+    // channels changes no node the next clip's tracks are measured against.
+    addSkeletonNodes(model, clips[0].skeleton);
     animations.resize(clips.size());
     for (int joint = 0; joint < clips[0].jointCount(); ++joint) {
       jointNode.push_back(joint);
     }
+    for (size_t i = 0; i < clips.size(); ++i) {
+      tracks[i] = movingTracks(model, clips[i], jointNode, animations[i]);
+    }
+    addSkinsAndBody(model, buffer, clips, tracks, options.body_mesh);
   }
   for (size_t i = 0; i < clips.size(); ++i) {
     animations[i].name = clips[i].name;
-    addClipChannels(model, buffer, clips[i], jointNode, animations[i]);
+    if (source != nullptr) { // after the previous clip's channels rewrote matrix nodes as TRS
+      tracks[i] = movingTracks(model, clips[i], jointNode, animations[i]);
+    }
+    addChannels(model, buffer, clips[i], tracks[i], jointNode, animations[i]);
   }
   model.animations = std::move(animations);
   buffer.finish();

@@ -369,6 +369,34 @@ TEST(BodyMesh, ALinkWhoseOffsetMovesIsNoBone) {
   EXPECT_EQ(body.joints[0], 1);
 }
 
+TEST(BodyMesh, KeptOffsetsSkipOnlyTheirJointsTest) {
+  Clip clip = threeJointClip();
+  clip.local(3, 1).translation.y += 0.2F; // spine slides: its link is no bone...
+  const BodyMesh trusted = buildBodyMesh(clip.skeleton, std::span(&clip, 1), {false, true, false});
+  EXPECT_EQ(trusted.positions.size(), 2U * 14U) << "...unless the caller vouches for it";
+  const BodyMesh tested = buildBodyMesh(clip.skeleton, std::span(&clip, 1), {true, false, true});
+  ASSERT_EQ(tested.positions.size(), 14U);
+  EXPECT_EQ(tested.joints[0], 1);
+}
+
+// The writer vouches only for joints without a translation track: a link that slides keeps
+// its translation track and gets no capsule, one that wobbles within the pruning tolerance does.
+TEST(GltfWriter, BodyLeavesOutLinksWhoseTranslationTrackMoves) {
+  const auto bodyVertices = [](const Clip& clip) {
+    const Result<tinygltf::Model> model = encodeAndParse({clip});
+    EXPECT_TRUE(model.ok()) << model.error().message();
+    const tinygltf::Primitive& body = model->meshes.at(0).primitives.at(0);
+    return model->accessors[body.attributes.at("POSITION")].count;
+  };
+  Clip slides = threeJointClip();
+  slides.local(3, 1).translation.y += 0.2F;
+  Clip wobbles = threeJointClip();
+  wobbles.local(3, 1).translation.y += 5e-7F;
+  EXPECT_EQ(bodyVertices(threeJointClip()), 2U * 14U);
+  EXPECT_EQ(bodyVertices(slides), 14U);
+  EXPECT_EQ(bodyVertices(wobbles), 2U * 14U);
+}
+
 TEST(BodyMesh, TrianglesFaceOutwards) {
   const Clip clip = threeJointClip();
   const BodyMesh body = buildBodyMesh(clip.skeleton, std::span(&clip, 1));
