@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "segment/segmentation_json.hpp"
 
@@ -24,14 +23,18 @@ std::string formatName(const std::filesystem::path& input) {
 }
 
 // x rounded to 6 significant digits (through its decimal text, so the stored double is the
-// one nearest to that decimal and prints back as it).
+// one nearest to that decimal and prints back as it). to_chars gives printf's "%.6g" text and
+// from_chars reads it back correctly rounded, as strtod does, without a locale or a format
+// string to interpret.
 double roundSignificant(double x) {
   if (!std::isfinite(x) || x == 0.0) {
     return x == 0.0 ? 0.0 : x; // also turns -0 into 0
   }
   char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return std::strtod(text, nullptr);
+  const char* end = std::to_chars(text, text + sizeof text, x, std::chars_format::general, 6).ptr;
+  double rounded = x;
+  std::from_chars(text, end, rounded);
+  return rounded;
 }
 
 void roundNumbers(ordered_json& node) {

@@ -3,7 +3,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -164,6 +166,25 @@ TEST(Report, FormattingIsStableAndRoundsToSixSignificantDigits) {
                                    "  \"tiny\": 1.23457e-07,\n"
                                    "  \"negative_zero\": 0.0\n"
                                    "}\n");
+}
+
+// The rounding goes through to_chars/from_chars; it must give the double that printf's "%.6g"
+// text read back by strtod gives, for every magnitude and for the halfway cases in between.
+TEST(Report, RoundingMatchesPrintfReadBackByStrtod) {
+  std::uint64_t state = 12345;
+  std::vector<double> values = {
+      0.1234565, 1.0000005, 9.9999950, 999999.5, 1e-300, 5e-324, 1.7976931348623157e308, -2.5e-7};
+  for (int i = 0; i < 2000; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double mantissa = static_cast<double>(state >> 11) / 9007199254740992.0;
+    values.push_back((i % 2 == 0 ? 1.0 : -1.0) * std::ldexp(0.5 + mantissa, i % 400 - 200));
+  }
+  for (const double x : values) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", x);
+    const ordered_json expected = {{"x", std::strtod(text, nullptr)}};
+    EXPECT_EQ(formatReport({{"x", x}}), expected.dump(2) + "\n") << text;
+  }
 }
 
 TEST(Report, PeriodTimesFollowTheClipsTimeBase) {
