@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <ostream>
 #include <streambuf>
@@ -44,18 +45,34 @@ const char* pathName(TrackPath path) {
   return "";
 }
 
-// Which of the joint's translation, rotation and scale (kPaths order) leave `rest` at some
-// frame: one pass over the frames, which stops once all three have.
-std::array<bool, 3> leavesRest(const Clip& clip, int joint, const Transform& rest) {
-  std::array<bool, 3> leaves{false, false, false};
-  const int frames = clip.frameCount();
-  for (int k = 0; k < frames && !(leaves[0] && leaves[1] && leaves[2]); ++k) {
-    const Transform& local = clip.local(k, joint);
-    leaves[0] = leaves[0] || !nearlyEqual(local.translation, rest.translation);
-    leaves[1] = leaves[1] || !nearlyEqual(local.rotation, rest.rotation);
-    leaves[2] = leaves[2] || !nearlyEqual(local.scale, rest.scale);
+template <class Value> bool sameBits(const Value& a, const Value& b) {
+  return std::memcmp(&a, &b, sizeof(Value)) == 0;
+}
+
+template <class Value> bool allFinite(const Value& v) {
+  for (int c = 0; c < Value::length(); ++c) {
+    if (!std::isfinite(v[c])) {
+      return false;
+    }
   }
-  return leaves;
+  return true;
+}
+
+// Whether the joint's `part` (translation, rotation or scale) leaves `rest` at some frame.
+template <class Value>
+bool leavesRest(const Clip& clip, int joint, Value Transform::*part, const Value& rest) {
+  // A value with the rest's very bits is near it, unless the rest is not finite (inf - inf is
+  // NaN, which is never near): a cheap first test that settles the common frames, where a part
+  // keeps its rest value exactly (BVH offsets, unit scales).
+  const bool bitsTell = allFinite(rest);
+  const int frames = clip.frameCount();
+  for (int k = 0; k < frames; ++k) {
+    const Value& value = clip.local(k, joint).*part;
+    if (!(bitsTell && sameBits(value, rest)) && !nearlyEqual(value, rest)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // The track's values as a new accessor, written straight into the buffer.
@@ -89,8 +106,13 @@ std::vector<Track> movingTracks(const tg::Model& model, const Clip& clip,
     if (node.skin >= 0 && node.children.empty()) {
       continue; // a skinned mesh ignores its node's transform, and nothing hangs below it
     }
-    const std::array<bool, 3> leaves = leavesRest(clip, joint, nodeTransform(node));
-    for (size_t p = 0; p < leaves.size(); ++p) {
+    const Transform rest = nodeTransform(node);
+    const bool leaves[] = {
+        leavesRest(clip, joint, &Transform::translation, rest.translation),
+        leavesRest(clip, joint, &Transform::rotation, rest.rotation),
+        leavesRest(clip, joint, &Transform::scale, rest.scale),
+    };
+    for (size_t p = 0; p < std::size(kPaths); ++p) {
       if (leaves[p]) {
         tracks.push_back({joint, kPaths[p]});
       }
