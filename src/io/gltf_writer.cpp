@@ -65,9 +65,11 @@ bool leavesRest(const Clip& clip, int joint, Value Transform::*part, const Value
   // NaN, which is never near): a cheap first test that settles the common frames, where a part
   // keeps its rest value exactly (BVH offsets, unit scales).
   const bool bitsTell = allFinite(rest);
-  const int frames = clip.frameCount();
-  for (int k = 0; k < frames; ++k) {
-    const Value& value = clip.local(k, joint).*part;
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  const auto joints = static_cast<size_t>(clip.jointCount());
+  const Transform* track = clip.frames.data() + joint; // frame k's is track[k * joints]
+  for (size_t k = 0; k < frames; ++k) {
+    const Value& value = track[k * joints].*part;
     if (!(bitsTell && sameBits(value, rest)) && !nearlyEqual(value, rest)) {
       return true;
     }
@@ -78,9 +80,9 @@ bool leavesRest(const Clip& clip, int joint, Value Transform::*part, const Value
 // The track's values as a new accessor, written straight into the buffer.
 int addTrack(GltfBuffer& buffer, const Clip& clip, int joint, TrackPath path) {
   const auto frames = static_cast<size_t>(clip.frameCount());
-  const auto local = [&](size_t k) -> const Transform& {
-    return clip.local(static_cast<int>(k), joint);
-  };
+  const auto joints = static_cast<size_t>(clip.jointCount());
+  const Transform* track = clip.frames.data() + joint; // frame k's is track[k * joints]
+  const auto local = [&](size_t k) -> const Transform& { return track[k * joints]; };
   if (path == TrackPath::rotation) {
     return buffer.addFloats(
         frames, [&](size_t k) { return quatToXyzw(glm::normalize(local(k).rotation)); });
