@@ -292,8 +292,9 @@ void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Cli
   const Skeleton& skeleton = clips[0].skeleton;
   std::vector<Transform> modelRest;
   localToModel(skeleton, skeleton.rest, modelRest);
-  // A joint without a translation track stays within 1e-6 of its rest translation (the node's
-  // own) in every frame, so well within the body's 1 cm: no need to test its offset again.
+  // A joint without a translation track stays within 1e-6 per component of its node's
+  // translation, which is the skeleton's rest translation, in every frame of every clip: well
+  // within the body's 1 cm, so its offset need not be tested again.
   std::vector<bool> keptOffsets(skeleton.size(), true);
   for (const std::vector<Track>& clipTracks : tracks) {
     for (const Track& track : clipTracks) {
@@ -386,7 +387,7 @@ private:
 };
 
 // Room for the whole file, so that it is not moved while it grows: the buffers (as base64 text
-// in a .gltf) and an allowance for the JSON text; more is only slower, not wrong.
+// in a .gltf) and an allowance for the JSON text. A larger file just grows the vector again.
 size_t expectedFileSize(const tg::Model& model, bool binary) {
   size_t data = 0;
   for (const tg::Buffer& buffer : model.buffers) {
