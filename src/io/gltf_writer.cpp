@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
 #include <string>
 
 #include "core/pose.hpp"
@@ -43,44 +45,63 @@ const char* pathName(TrackPath path) {
   return "";
 }
 
-bool leavesRest(const Clip& clip, int joint, TrackPath path, const Transform& rest) {
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    const Transform& local = clip.local(k, joint);
-    const bool same = path == TrackPath::translation
-                          ? nearlyEqual(local.translation, rest.translation)
-                      : path == TrackPath::rotation ? nearlyEqual(local.rotation, rest.rotation)
-                                                    : nearlyEqual(local.scale, rest.scale);
-    if (!same) {
+template <class Value> bool sameBits(const Value& a, const Value& b) {
+  return std::memcmp(&a, &b, sizeof(Value)) == 0;
+}
+
+template <class Value> bool allFinite(const Value& v) {
+  for (int c = 0; c < Value::length(); ++c) {
+    if (!std::isfinite(v[c])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether the joint's `part` (translation, rotation or scale) leaves `rest` at some frame.
+template <class Value>
+bool leavesRest(const Clip& clip, int joint, Value Transform::*part, const Value& rest) {
+  // A value with the rest's very bits is near it, unless the rest is not finite (inf - inf is
+  // NaN, which is never near): a cheap first test that settles the common frames, where a part
+  // keeps its rest value exactly (BVH offsets, unit scales).
+  const bool bitsTell = allFinite(rest);
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  const auto joints = static_cast<size_t>(clip.jointCount());
+  const Transform* track = clip.frames.data() + joint; // frame k's is track[k * joints]
+  for (size_t k = 0; k < frames; ++k) {
+    const Value& value = track[k * joints].*part;
+    if (!(bitsTell && sameBits(value, rest)) && !nearlyEqual(value, rest)) {
       return true;
     }
   }
   return false;
 }
 
-std::vector<float> trackValues(const Clip& clip, int joint, TrackPath path) {
-  std::vector<float> values;
-  values.reserve(static_cast<size_t>(clip.frameCount()) * 4);
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    const Transform& local = clip.local(k, joint);
-    if (path == TrackPath::rotation) {
-      const std::array<float, 4> xyzw = quatToXyzw(glm::normalize(local.rotation));
-      values.insert(values.end(), xyzw.begin(), xyzw.end());
-    } else {
-      const glm::vec3& v = path == TrackPath::translation ? local.translation : local.scale;
-      values.insert(values.end(), {v.x, v.y, v.z});
-    }
+// The track's values as a new accessor, written straight into the buffer.
+int addTrack(GltfBuffer& buffer, const Clip& clip, int joint, TrackPath path) {
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  const auto joints = static_cast<size_t>(clip.jointCount());
+  const Transform* track = clip.frames.data() + joint; // frame k's is track[k * joints]
+  const auto local = [&](size_t k) -> const Transform& { return track[k * joints]; };
+  if (path == TrackPath::rotation) {
+    return buffer.addFloats(
+        frames, [&](size_t k) { return quatToXyzw(glm::normalize(local(k).rotation)); });
   }
-  return values;
+  return buffer.addFloats(frames, [&](size_t k) {
+    const glm::vec3& v = path == TrackPath::translation ? local(k).translation : local(k).scale;
+    return std::array<float, 3>{v.x, v.y, v.z};
+  });
 }
 
-// Appends the clip's transform channels to `animation` (which may already hold channels, such
-// as kept morph-weights channels). Joint j drives node jointNode[j].
-void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
-                     const std::vector<int>& jointNode, tg::Animation& animation) {
-  struct Track {
-    int joint;
-    TrackPath path;
-  };
+struct Track {
+  int joint;
+  TrackPath path;
+};
+
+// The tracks of the clip that leave their node's own transform, in joint and kPaths order.
+// Joint j drives node jointNode[j]; `animation` is the one the tracks will join.
+std::vector<Track> movingTracks(const tg::Model& model, const Clip& clip,
+                                const std::vector<int>& jointNode, const tg::Animation& animation) {
   std::vector<Track> tracks;
   for (int joint = 0; joint < clip.jointCount(); ++joint) {
     const tg::Node& node = model.nodes[jointNode[joint]];
@@ -88,22 +109,40 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
       continue; // a skinned mesh ignores its node's transform, and nothing hangs below it
     }
     const Transform rest = nodeTransform(node);
-    for (const TrackPath path : kPaths) {
-      if (leavesRest(clip, joint, path, rest)) {
-        tracks.push_back({joint, path});
+    const bool leaves[] = {
+        leavesRest(clip, joint, &Transform::translation, rest.translation),
+        leavesRest(clip, joint, &Transform::rotation, rest.rotation),
+        leavesRest(clip, joint, &Transform::scale, rest.scale),
+    };
+    for (size_t p = 0; p < std::size(kPaths); ++p) {
+      if (leaves[p]) {
+        tracks.push_back({joint, kPaths[p]});
       }
     }
   }
   if (tracks.empty() && animation.channels.empty()) {
     tracks.push_back({0, TrackPath::rotation}); // glTF requires at least one channel
   }
+  return tracks;
+}
+
+// Appends the tracks as channels of `animation` (which may already hold channels, such as kept
+// morph-weights channels), with one time accessor shared by their samplers.
+void addChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
+                 const std::vector<Track>& tracks, const std::vector<int>& jointNode,
+                 tg::Animation& animation) {
   if (tracks.empty()) {
     return;
   }
-
-  std::vector<float> times(static_cast<size_t>(clip.frameCount()));
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    times[k] = static_cast<float>(clip.timeOf(k));
+  const auto frames = static_cast<size_t>(clip.frameCount());
+  size_t floats = frames; // the times, then every track
+  for (const Track& track : tracks) {
+    floats += frames * (track.path == TrackPath::rotation ? 4 : 3);
+  }
+  buffer.reserve(floats * sizeof(float));
+  std::vector<float> times(frames);
+  for (size_t k = 0; k < frames; ++k) {
+    times[k] = static_cast<float>(clip.timeOf(static_cast<int>(k)));
   }
   const int timeAccessor = buffer.addFloats(times, TINYGLTF_TYPE_SCALAR, GltfBuffer::withMinMax);
 
@@ -112,11 +151,9 @@ void addClipChannels(tg::Model& model, GltfBuffer& buffer, const Clip& clip,
     if (!model.nodes[node].matrix.empty()) {
       setNodeTransform(model.nodes[node], nodeTransform(model.nodes[node]));
     }
-    const int type = track.path == TrackPath::rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
     tg::AnimationSampler sampler;
     sampler.input = timeAccessor;
-    sampler.output = buffer.addFloats(trackValues(clip, track.joint, track.path), type,
-                                      GltfBuffer::withoutMinMax);
+    sampler.output = addTrack(buffer, clip, track.joint, track.path);
     sampler.interpolation = "LINEAR";
     tg::AnimationChannel channel;
     channel.sampler = static_cast<int>(animation.samplers.size());
@@ -248,14 +285,27 @@ void addBodyMesh(tg::Model& model, GltfBuffer& buffer, const BodyMesh& body, int
 }
 
 // One skin per root of the skeleton (a skin's joints must share a root) over that root's
-// joints, and unless !bodyMesh the part of the body those joints carry.
+// joints, and unless !bodyMesh the part of the body those joints carry. tracks[i] are clip i's
+// moving tracks.
 void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip>& clips,
-                     bool bodyMesh) {
+                     const std::vector<std::vector<Track>>& tracks, bool bodyMesh) {
   const Skeleton& skeleton = clips[0].skeleton;
   std::vector<Transform> modelRest;
   localToModel(skeleton, skeleton.rest, modelRest);
-  const BodyMesh body =
-      bodyMesh && skeleton.size() <= 65536 ? buildBodyMesh(skeleton, clips) : BodyMesh{};
+  // A joint without a translation track stays within 1e-6 per component of its node's
+  // translation, which is the skeleton's rest translation, in every frame of every clip: well
+  // within the body's 1 cm, so its offset need not be tested again.
+  std::vector<bool> keptOffsets(skeleton.size(), true);
+  for (const std::vector<Track>& clipTracks : tracks) {
+    for (const Track& track : clipTracks) {
+      if (track.path == TrackPath::translation) {
+        keptOffsets[track.joint] = false;
+      }
+    }
+  }
+  const BodyMesh body = bodyMesh && skeleton.size() <= 65536
+                            ? buildBodyMesh(skeleton, clips, keptOffsets)
+                            : BodyMesh{};
   const int roots =
       static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
   std::vector<int> rootOf(skeleton.size(), -1);
@@ -295,10 +345,8 @@ void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Cli
   }
 }
 
-// A document for clips without a source: a node per joint, a skin, maybe a body.
-void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool bodyMesh) {
-  const Skeleton& skeleton = clips[0].skeleton;
-  tg::Model& model = buffer.model();
+// The nodes of a document for clips without a source: a node per joint, in one scene.
+void addSkeletonNodes(tg::Model& model, const Skeleton& skeleton) {
   model.scenes.emplace_back();
   model.defaultScene = 0;
   for (int joint = 0; joint < skeleton.size(); ++joint) {
@@ -313,7 +361,46 @@ void skeletonDocument(const std::vector<Clip>& clips, GltfBuffer& buffer, bool b
       model.nodes[parent].children.push_back(joint);
     }
   }
-  addSkinsAndBody(model, buffer, clips, bodyMesh);
+}
+
+// An output stream buffer that appends to a byte vector, so tinygltf writes the file's bytes
+// straight into the vector encodeGltf returns.
+class ByteSink : public std::streambuf {
+public:
+  explicit ByteSink(std::vector<unsigned char>& bytes) : bytes_(bytes) {}
+
+protected:
+  std::streamsize xsputn(const char* text, std::streamsize count) override {
+    const auto* first = reinterpret_cast<const unsigned char*>(text);
+    bytes_.insert(bytes_.end(), first, first + count);
+    return count;
+  }
+  int_type overflow(int_type c) override {
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      bytes_.push_back(static_cast<unsigned char>(traits_type::to_char_type(c)));
+    }
+    return traits_type::not_eof(c);
+  }
+
+private:
+  std::vector<unsigned char>& bytes_;
+};
+
+// Room for the whole file, so that it is not moved while it grows: the buffers (as base64 text
+// in a .gltf) and an allowance for the JSON text. A larger file just grows the vector again.
+size_t expectedFileSize(const tg::Model& model, bool binary) {
+  size_t data = 0;
+  for (const tg::Buffer& buffer : model.buffers) {
+    data += binary ? buffer.data.size() : (buffer.data.size() + 2) / 3 * 4;
+  }
+  const size_t objects = model.accessors.size() + model.bufferViews.size() + model.nodes.size() +
+                         model.meshes.size() + model.materials.size() + model.images.size() +
+                         model.textures.size() + model.skins.size();
+  size_t channels = 0;
+  for (const tg::Animation& animation : model.animations) {
+    channels += animation.channels.size() + animation.samplers.size();
+  }
+  return data + 4096 + 256 * (objects + channels);
 }
 
 Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer container) {
@@ -322,8 +409,11 @@ Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer con
   tg::TinyGLTF gltf;
   // Images are never decoded: a null writer makes tinygltf keep each image's uri or bufferView.
   gltf.SetImageWriter(nullptr, nullptr);
-  std::ostringstream stream;
   const bool binary = container == GltfContainer::glb;
+  std::vector<unsigned char> bytes;
+  bytes.reserve(expectedFileSize(model, binary));
+  ByteSink sink(bytes);
+  std::ostream stream(&sink);
   try {
     if (!gltf.WriteGltfSceneToStream(&model, stream, !binary, binary)) {
       return Error{"", "tinygltf could not serialize the document"};
@@ -332,8 +422,7 @@ Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer con
     return Error{"",
                  std::string("cannot serialize the document (names must be UTF-8): ") + e.what()};
   }
-  const std::string text = std::move(stream).str();
-  return std::vector<unsigned char>(text.begin(), text.end());
+  return bytes;
 }
 
 bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
@@ -357,6 +446,7 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
   GltfBuffer buffer(model);
   std::vector<tg::Animation> animations;
   std::vector<int> jointNode;
+  std::vector<std::vector<Track>> tracks(clips.size());
   if (source != nullptr) {
     Result<std::vector<tg::Animation>> kept = rewriteSourceDocument(*source, clips, buffer);
     if (!kept.ok()) {
@@ -365,15 +455,24 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
     animations = std::move(kept.value());
     jointNode = source->joint_node;
   } else {
-    skeletonDocument(clips, buffer, options.body_mesh);
+    // Tracks first: the body mesh uses them. Skeleton nodes have no matrix, so writing a clip's
+    // channels changes no node the next clip's tracks are measured against.
+    addSkeletonNodes(model, clips[0].skeleton);
     animations.resize(clips.size());
     for (int joint = 0; joint < clips[0].jointCount(); ++joint) {
       jointNode.push_back(joint);
     }
+    for (size_t i = 0; i < clips.size(); ++i) {
+      tracks[i] = movingTracks(model, clips[i], jointNode, animations[i]);
+    }
+    addSkinsAndBody(model, buffer, clips, tracks, options.body_mesh);
   }
   for (size_t i = 0; i < clips.size(); ++i) {
     animations[i].name = clips[i].name;
-    addClipChannels(model, buffer, clips[i], jointNode, animations[i]);
+    if (source != nullptr) { // after the previous clip's channels rewrote matrix nodes as TRS
+      tracks[i] = movingTracks(model, clips[i], jointNode, animations[i]);
+    }
+    addChannels(model, buffer, clips[i], tracks[i], jointNode, animations[i]);
   }
   model.animations = std::move(animations);
   buffer.finish();
