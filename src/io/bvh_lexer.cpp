@@ -18,12 +18,6 @@ void BvhLexer::skipWhitespace() {
   }
 }
 
-void BvhLexer::skipLineSpace() {
-  while (pos_ != end_ && (*pos_ == ' ' || *pos_ == '\t' || *pos_ == '\r')) {
-    ++pos_;
-  }
-}
-
 const char* BvhLexer::tokenEnd(const char* from) const {
   while (from != end_ && !isSpace(*from)) {
     ++from;
@@ -56,12 +50,36 @@ std::string_view BvhLexer::restOfLine() {
   return {start, static_cast<size_t>(last - start)};
 }
 
-Error BvhLexer::numberError(const char* start, bool whole, std::errc ec) const {
-  const std::string_view token(start, static_cast<size_t>(tokenEnd(start) - start));
+Error BvhLexer::numberError() const {
+  const std::string_view token(pos_, static_cast<size_t>(tokenEnd(pos_) - pos_));
+  // parseDouble gives std::from_chars's answer; the error path asks std::from_chars directly.
+  const char* digits = (pos_ != end_ && *pos_ == '+') ? pos_ + 1 : pos_;
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(digits, end_, value);
+  const bool whole = ptr == end_ || isSpace(*ptr);
   if (!whole || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
-    return errorAt(start, "expected a number, found " + describeToken(token));
+    return errorAt(pos_, "expected a number, found " + describeToken(token));
   }
-  return errorAt(start, "expected a finite number, found " + describeToken(token));
+  return errorAt(pos_, "expected a finite number, found " + describeToken(token));
+}
+
+Result<BvhLexer::LineNumbers> BvhLexer::lineNumbers(double* values, size_t count) {
+  LineNumbers line;
+  while (!atLineEnd()) {
+    if (line.found < count) {
+      if (!readNumber(values[line.found])) {
+        return numberError();
+      }
+    } else {
+      if (line.first_extra == nullptr) {
+        line.first_extra = pos_;
+      }
+      skipToken();
+    }
+    ++line.found;
+    skipLineSpace();
+  }
+  return line;
 }
 
 bool BvhLexer::integer(long long& value) {

@@ -4,9 +4,9 @@
 //
 // Whitespace is space, tab, CR and LF, so CRLF files read like LF files. Lines are counted at
 // LF; columns are 1-based byte offsets within the line (a tab counts as one column). Numbers
-// are read with std::from_chars (one pass, no locale): an optional '+' or '-', digits with an
-// optional fraction and exponent (".0333", "-1.2e-05"); the number must end at whitespace or
-// at the end of the text.
+// are read exactly as std::from_chars reads them (one pass, no locale; io/decimal_number.hpp
+// is a faster equivalent): an optional '+' or '-', digits with an optional fraction and exponent
+// (".0333", "-1.2e-05"); the number must end at whitespace or at the end of the text.
 
 #include <charconv>
 #include <cmath>
@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "core/result.hpp"
+#include "io/decimal_number.hpp"
 
 namespace emotionize {
 
@@ -25,8 +26,13 @@ public:
   [[nodiscard]] bool atEnd() const { return pos_ == end_; }
   // Skips spaces, tabs and line ends.
   void skipWhitespace();
-  // Skips spaces, tabs and CR, stopping at LF: frame lines are one frame each.
-  void skipLineSpace();
+  // Skips spaces, tabs and CR, stopping at LF: frame lines are one frame each. Inline: it runs
+  // once per value.
+  void skipLineSpace() {
+    while (pos_ != end_ && (*pos_ == ' ' || *pos_ == '\t' || *pos_ == '\r')) {
+      ++pos_;
+    }
+  }
   // True when the cursor stands on LF (or at the end): the current line has no more tokens.
   [[nodiscard]] bool atLineEnd() const { return pos_ == end_ || *pos_ == '\n'; }
 
@@ -39,19 +45,22 @@ public:
   std::string_view restOfLine();
 
   // Reads a finite number at the cursor (no whitespace is skipped). On failure the cursor does
-  // not move and the error points at the offending token. Inline: it runs once per value.
+  // not move and the error points at the offending token.
   Result<double> number() {
-    const char* start = pos_;
-    const char* digits = (pos_ != end_ && *pos_ == '+') ? pos_ + 1 : pos_;
     double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(digits, end_, value);
-    const bool whole = ptr == end_ || isSpace(*ptr); // the number is the whole token
-    if (ec == std::errc() && whole && std::abs(value) <= kFloatLimit) {
-      pos_ = ptr;
+    if (readNumber(value)) {
       return value;
     }
-    return numberError(start, whole, ec);
+    return numberError();
   }
+  // The numbers of the current line (a frame line), up to its LF: the first `count` are read
+  // into `values` as number() reads them, any further tokens are only counted. On success the
+  // cursor stands at the line end.
+  struct LineNumbers {
+    size_t found = 0;                  // tokens on the line
+    const char* first_extra = nullptr; // the token after the first `count`, if any
+  };
+  Result<LineNumbers> lineNumbers(double* values, size_t count);
   // Reads a non-negative integer token after skipping whitespace, into `value`; false when the
   // token is not one (the cursor then stands on the token's start).
   bool integer(long long& value);
@@ -77,7 +86,19 @@ public:
 
 private:
   [[nodiscard]] const char* tokenEnd(const char* from) const;
-  [[nodiscard]] Error numberError(const char* start, bool whole, std::errc ec) const;
+  // number() without the error: false (the cursor unmoved) when the token at the cursor is no
+  // finite number. Inline: it runs once per value.
+  bool readNumber(double& value) {
+    const char* digits = (pos_ != end_ && *pos_ == '+') ? pos_ + 1 : pos_;
+    const auto [ptr, ec] = parseDouble(digits, end_, value);
+    if (ec == std::errc() && (ptr == end_ || isSpace(*ptr)) && std::abs(value) <= kFloatLimit) {
+      pos_ = ptr;
+      return true;
+    }
+    return false;
+  }
+  // Why the token at the cursor is no finite number.
+  [[nodiscard]] Error numberError() const;
 
   const char* pos_;
   const char* end_;

@@ -374,29 +374,15 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
     if (frame == header.frame_count) {
       return lex.error("expected " + declared + ", found more frame lines");
     }
-    size_t found = 0;
-    const char* firstExtra = nullptr;
-    while (!lex.atLineEnd()) {
-      if (found < channels) {
-        Result<double> value = lex.number();
-        if (!value) {
-          return value.error();
-        }
-        values[found] = *value;
-      } else {
-        if (firstExtra == nullptr) {
-          firstExtra = lex.position();
-        }
-        lex.skipToken();
-      }
-      ++found;
-      lex.skipLineSpace();
+    Result<BvhLexer::LineNumbers> line = lex.lineNumbers(values.data(), channels);
+    if (!line) {
+      return line.error();
     }
-    if (found != channels) {
-      return lex.errorAt(firstExtra != nullptr ? firstExtra : lex.position(),
+    if (line->found != channels) {
+      return lex.errorAt(line->first_extra != nullptr ? line->first_extra : lex.position(),
                          "expected " + std::to_string(channels) +
                              " values (one per channel) in frame " + std::to_string(frame) +
-                             ", found " + std::to_string(found));
+                             ", found " + std::to_string(line->found));
     }
     for (const BvhJoint& joint : joints) {
       clip.frames.push_back(jointTransform(joint, values.data(), scale));
