@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -355,7 +356,21 @@ Result<MotionHeader> parseMotionHeader(BvhLexer& lex, const BvhHierarchy& hierar
   return header;
 }
 
-// Reads the frame lines into clip.frames: one line per frame, one value per channel.
+// True when a joint's values in this frame equal (bit for bit) those of the previous frame.
+bool sameValues(const double* now, const double* before, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    if (std::bit_cast<std::uint64_t>(now[i]) != std::bit_cast<std::uint64_t>(before[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Reads the frame lines into clip.frames: one line per frame, one value per channel. Rotations
+// are made hemisphere-continuous as the frames are filled (Clip::makeHemisphereContinuous's rule,
+// applied in the same order). A joint whose values repeat those of the previous frame (fingers,
+// End Sites, unused joints) gets the previous frame's transform: jointTransform is a function of
+// the values, and aligning q with a reference that is q or -q returns the reference.
 Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHeader& header,
                    double scale, Clip& clip) {
   const std::vector<BvhJoint>& joints = hierarchy.joints;
@@ -364,6 +379,7 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
                                " frames (the Frames: count on line " +
                                std::to_string(header.frames_line) + ")";
   std::vector<double> values(channels);
+  std::vector<double> previous(channels);
   clip.frames.reserve(static_cast<size_t>(header.frame_count) * joints.size());
   long long frame = 0;
   while (true) {
@@ -385,8 +401,21 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
                              ", found " + std::to_string(line->found));
     }
     for (const BvhJoint& joint : joints) {
-      clip.frames.push_back(jointTransform(joint, values.data(), scale));
+      const double* mine = values.data() + joint.first_channel;
+      if (frame == 0) {
+        clip.frames.push_back(jointTransform(joint, values.data(), scale));
+        continue;
+      }
+      const Transform& before = clip.frames[clip.frames.size() - joints.size()];
+      if (sameValues(mine, previous.data() + joint.first_channel, joint.channels.size())) {
+        clip.frames.push_back(before);
+        continue;
+      }
+      Transform now = jointTransform(joint, values.data(), scale);
+      now.rotation = alignHemisphere(now.rotation, before.rotation);
+      clip.frames.push_back(now);
     }
+    std::swap(values, previous);
     ++frame;
   }
   if (frame != header.frame_count) {
@@ -426,7 +455,6 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   if (Status status = parseFrames(lex, *hierarchy, *header, units.scale, clip); !status) {
     return status.error();
   }
-  clip.makeHemisphereContinuous();
 
   MotionFile file;
   file.path = displayName;

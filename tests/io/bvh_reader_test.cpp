@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -93,6 +95,85 @@ TEST(BvhReader, ParsesJointNamesWithSpacesAndSnapsFps) {
   EXPECT_EQ(clip.skeleton.names, (std::vector<std::string>{"Bip01 Pelvis", "Bip01 L Thigh"}));
   EXPECT_DOUBLE_EQ(clip.fps, 120.0);
   EXPECT_EQ(file->notes[0], "metres detected (skeleton height 1 units); no scaling");
+}
+
+// `text` (a BVH) cut down to its frame line `frame`, "Frames: 1".
+std::string withOnlyFrame(const std::string& text, int frame) {
+  const size_t frames = text.find("Frames:");
+  const size_t time = text.find("Frame Time:");
+  const size_t firstLine = text.find('\n', time) + 1;
+  size_t start = firstLine;
+  for (int k = 0; k < frame; ++k) {
+    start = text.find('\n', start) + 1;
+  }
+  return text.substr(0, frames) + "Frames: 1\n" + text.substr(time, firstLine - time) +
+         text.substr(start, text.find('\n', start) + 1 - start);
+}
+
+bool sameBits(const glm::vec3& a, const glm::vec3& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+bool sameBits(const glm::quat& a, const glm::quat& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Every frame of a clip is its line read alone (the reader's shortcuts for repeated values and
+// its in-place hemisphere alignment change nothing but the sign of a rotation), and consecutive
+// rotations lie in the same hemisphere.
+void expectFramesAsReadAlone(const std::string& text, int frames) {
+  const Result<MotionFile> file = parseBvh(text, "clip.bvh", {});
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  const Clip& clip = file->clips[0];
+  ASSERT_EQ(clip.frameCount(), frames);
+  for (int k = 0; k < frames; ++k) {
+    const Result<MotionFile> alone = parseBvh(withOnlyFrame(text, k), "clip.bvh", {});
+    ASSERT_TRUE(alone.ok()) << alone.error().message();
+    for (int j = 0; j < clip.jointCount(); ++j) {
+      const Transform& got = clip.local(k, j);
+      const Transform& want = alone->clips[0].local(0, j);
+      EXPECT_TRUE(sameBits(got.translation, want.translation)) << "frame " << k << " joint " << j;
+      EXPECT_TRUE(sameBits(got.rotation, want.rotation) || sameBits(got.rotation, -want.rotation))
+          << "frame " << k << " joint " << j;
+      if (k > 0) {
+        EXPECT_GE(glm::dot(got.rotation, clip.local(k - 1, j).rotation), 0.0F);
+      }
+    }
+  }
+}
+
+TEST(BvhReader, RepeatedValuesAndHemisphereFlipsGiveEachLinesTransform) {
+  // Joint B repeats its values while A turns past 180 degrees (its quaternion changes sign);
+  // -0 and 0 give different translations (sign of zero), and repeats follow both.
+  const std::string text = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition "
+                           "Yposition Zposition Zrotation Xrotation Yrotation\n JOINT B\n {\n  "
+                           "OFFSET 0 1 0\n  CHANNELS 3 Yrotation Xrotation Zrotation\n  End "
+                           "Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 8\n"
+                           "Frame Time: 0.04\n"
+                           "0 0 0 170 10 0 5 -20 30\n"
+                           "-0 0 0 179 10 0 5 -20 30\n"
+                           "-0 0 0 -179 10 0 5 -20 30\n"
+                           "0 0 0 -170 10 0 5 -20 30\n"
+                           "0 0 0 -170 10 0 5 -20 31\n"
+                           "0 0 0 -170 10 0 -0 -20 31\n"
+                           "0 0 0 -170 10 0 0 -20 31\n"
+                           "0 0 0 -170 10 0 0 -20 31\n";
+  expectFramesAsReadAlone(text, 8);
+}
+
+TEST(BvhReaderShared, RokokoDanceFramesAsReadAlone) {
+  EMOTIONIZE_REQUIRE_SHARED("bvh/animated-drawings/rokoko_jesse_dance.bvh");
+  std::ifstream in(sharedData("bvh/animated-drawings/rokoko_jesse_dance.bvh"), std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The first 60 frames (fingers hold still while the body moves).
+  const size_t time = text.find("Frame Time:");
+  size_t end = text.find('\n', time) + 1;
+  for (int k = 0; k < 60; ++k) {
+    end = text.find('\n', end) + 1;
+  }
+  text.resize(end);
+  const size_t frames = text.find("Frames:");
+  text.replace(frames, text.find('\n', frames) - frames, "Frames: 60");
+  expectFramesAsReadAlone(text, 60);
 }
 
 TEST(BvhReader, RefusesAClipBeyondTheTransformLimit) {
