@@ -64,21 +64,27 @@ Error BvhLexer::numberError() const {
 }
 
 Result<BvhLexer::LineNumbers> BvhLexer::lineNumbers(double* values, size_t count) {
+  // A local cursor, kept in a register (pos_ is written back once per line).
   LineNumbers line;
-  while (!atLineEnd()) {
+  const char* at = pos_;
+  while (at != end_ && *at != '\n') {
     if (line.found < count) {
-      if (!readNumber(values[line.found])) {
+      const char* end = numberEnd(at, values[line.found]);
+      if (end == nullptr) {
+        pos_ = at;
         return numberError();
       }
+      at = end;
     } else {
       if (line.first_extra == nullptr) {
-        line.first_extra = pos_;
+        line.first_extra = at;
       }
-      skipToken();
+      at = tokenEnd(at);
     }
     ++line.found;
-    skipLineSpace();
+    at = lineSpaceEnd(at);
   }
+  pos_ = at;
   return line;
 }
 

@@ -26,13 +26,8 @@ public:
   [[nodiscard]] bool atEnd() const { return pos_ == end_; }
   // Skips spaces, tabs and line ends.
   void skipWhitespace();
-  // Skips spaces, tabs and CR, stopping at LF: frame lines are one frame each. Inline: it runs
-  // once per value.
-  void skipLineSpace() {
-    while (pos_ != end_ && (*pos_ == ' ' || *pos_ == '\t' || *pos_ == '\r')) {
-      ++pos_;
-    }
-  }
+  // Skips spaces, tabs and CR, stopping at LF: frame lines are one frame each.
+  void skipLineSpace() { pos_ = lineSpaceEnd(pos_); }
   // True when the cursor stands on LF (or at the end): the current line has no more tokens.
   [[nodiscard]] bool atLineEnd() const { return pos_ == end_ || *pos_ == '\n'; }
 
@@ -48,7 +43,8 @@ public:
   // not move and the error points at the offending token.
   Result<double> number() {
     double value = 0.0;
-    if (readNumber(value)) {
+    if (const char* end = numberEnd(pos_, value)) {
+      pos_ = end;
       return value;
     }
     return numberError();
@@ -86,16 +82,23 @@ public:
 
 private:
   [[nodiscard]] const char* tokenEnd(const char* from) const;
-  // number() without the error: false (the cursor unmoved) when the token at the cursor is no
-  // finite number. Inline: it runs once per value.
-  bool readNumber(double& value) {
-    const char* digits = (pos_ != end_ && *pos_ == '+') ? pos_ + 1 : pos_;
+  // The end of the spaces, tabs and CR at `from`. Inline, like numberEnd: they run once per
+  // value.
+  [[nodiscard]] const char* lineSpaceEnd(const char* from) const {
+    while (from != end_ && (*from == ' ' || *from == '\t' || *from == '\r')) {
+      ++from;
+    }
+    return from;
+  }
+  // Reads the finite number at `from` (up to whitespace or the end) into `value` and returns
+  // its end, or nullptr when the token there is no finite number.
+  [[nodiscard]] const char* numberEnd(const char* from, double& value) const {
+    const char* digits = (from != end_ && *from == '+') ? from + 1 : from;
     const auto [ptr, ec] = parseDouble(digits, end_, value);
     if (ec == std::errc() && (ptr == end_ || isSpace(*ptr)) && std::abs(value) <= kFloatLimit) {
-      pos_ = ptr;
-      return true;
+      return ptr;
     }
-    return false;
+    return nullptr;
   }
   // Why the token at the cursor is no finite number.
   [[nodiscard]] Error numberError() const;
