@@ -63,17 +63,24 @@ Error BvhLexer::numberError() const {
   return errorAt(pos_, "expected a finite number, found " + describeToken(token));
 }
 
-Result<BvhLexer::LineNumbers> BvhLexer::lineNumbers(double* values, size_t count) {
+Result<BvhLexer::LineNumbers> BvhLexer::lineNumbers(size_t count) {
+  if (lineValues_.size() != count) {
+    lineValues_.assign(count, 0.0);
+    lineTokens_.assign(count, {});
+  }
   // A local cursor, kept in a register (pos_ is written back once per line).
   LineNumbers line;
   const char* at = pos_;
   while (at != end_ && *at != '\n') {
     if (line.found < count) {
-      const char* end = numberEnd(at, values[line.found]);
+      std::string_view& token = lineTokens_[line.found];
+      const char* end =
+          sameToken(at, token) ? at + token.size() : numberEnd(at, lineValues_[line.found]);
       if (end == nullptr) {
         pos_ = at;
         return numberError();
       }
+      token = {at, static_cast<size_t>(end - at)};
       at = end;
     } else {
       if (line.first_extra == nullptr) {
@@ -85,6 +92,7 @@ Result<BvhLexer::LineNumbers> BvhLexer::lineNumbers(double* values, size_t count
     at = lineSpaceEnd(at);
   }
   pos_ = at;
+  line.values = lineValues_;
   return line;
 }
 

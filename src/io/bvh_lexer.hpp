@@ -10,9 +10,13 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "core/result.hpp"
 #include "io/decimal_number.hpp"
@@ -49,14 +53,16 @@ public:
     }
     return numberError();
   }
-  // The numbers of the current line (a frame line), up to its LF: the first `count` are read
-  // into `values` as number() reads them, any further tokens are only counted. On success the
-  // cursor stands at the line end.
+  // The numbers of the current line (a frame line), up to its LF: the first `count` are read as
+  // number() reads them, any further tokens are only counted. On success the cursor stands at
+  // the line end. A token spelled exactly as the same token of the previous frame line keeps
+  // that line's value unparsed (motion files repeat many values: fingers, unused axes).
   struct LineNumbers {
     size_t found = 0;                  // tokens on the line
     const char* first_extra = nullptr; // the token after the first `count`, if any
+    std::span<const double> values;    // `count` values, valid up to `found`
   };
-  Result<LineNumbers> lineNumbers(double* values, size_t count);
+  Result<LineNumbers> lineNumbers(size_t count);
   // Reads a non-negative integer token after skipping whitespace, into `value`; false when the
   // token is not one (the cursor then stands on the token's start).
   bool integer(long long& value);
@@ -102,12 +108,36 @@ private:
   }
   // Why the token at the cursor is no finite number.
   [[nodiscard]] Error numberError() const;
+  // True when the token at `at` is `before` (ends where `before` ends, at whitespace). Compares
+  // two 8-byte words; tokens longer than 16 bytes or near the end are not compared (they are
+  // just read). `before` lies earlier in the text, so its 16 bytes are readable too.
+  [[nodiscard]] bool sameToken(const char* at, std::string_view before) const {
+    constexpr size_t kWindow = 16;
+    const size_t n = before.size();
+    if (n == 0 || n > kWindow || static_cast<size_t>(end_ - at) <= kWindow) {
+      return false;
+    }
+    const auto word = [](const char* p) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p, sizeof w);
+      return w;
+    };
+    const auto lowBytes = [](size_t bytes) { // mask of the first `bytes` (0 to 8) bytes
+      return bytes >= 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * bytes)) - 1;
+    };
+    const std::uint64_t differ0 = (word(at) ^ word(before.data())) & lowBytes(n);
+    const std::uint64_t differ1 =
+        n <= 8 ? 0 : (word(at + 8) ^ word(before.data() + 8)) & lowBytes(n - 8);
+    return (differ0 | differ1) == 0 && isSpace(at[n]);
+  }
 
   const char* pos_;
   const char* end_;
   const char* lineStart_;
   int line_ = 1;
   std::string displayName_;
+  std::vector<double> lineValues_;           // the last frame line's values
+  std::vector<std::string_view> lineTokens_; // and their tokens
 };
 
 // "'token'" for messages, or "end of file" for an empty token; long tokens are cut.

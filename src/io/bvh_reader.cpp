@@ -378,7 +378,6 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
   const std::string declared = std::to_string(header.frame_count) +
                                " frames (the Frames: count on line " +
                                std::to_string(header.frames_line) + ")";
-  std::vector<double> values(channels);
   std::vector<double> previous(channels);
   clip.frames.reserve(static_cast<size_t>(header.frame_count) * joints.size());
   long long frame = 0;
@@ -390,7 +389,7 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
     if (frame == header.frame_count) {
       return lex.error("expected " + declared + ", found more frame lines");
     }
-    Result<BvhLexer::LineNumbers> line = lex.lineNumbers(values.data(), channels);
+    Result<BvhLexer::LineNumbers> line = lex.lineNumbers(channels);
     if (!line) {
       return line.error();
     }
@@ -400,10 +399,11 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
                              " values (one per channel) in frame " + std::to_string(frame) +
                              ", found " + std::to_string(line->found));
     }
+    const double* values = line->values.data();
     for (const BvhJoint& joint : joints) {
-      const double* mine = values.data() + joint.first_channel;
+      const double* mine = values + joint.first_channel;
       if (frame == 0) {
-        clip.frames.push_back(jointTransform(joint, values.data(), scale));
+        clip.frames.push_back(jointTransform(joint, values, scale));
         continue;
       }
       const Transform& before = clip.frames[clip.frames.size() - joints.size()];
@@ -411,11 +411,11 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
         clip.frames.push_back(before);
         continue;
       }
-      Transform now = jointTransform(joint, values.data(), scale);
+      Transform now = jointTransform(joint, values, scale);
       now.rotation = alignHemisphere(now.rotation, before.rotation);
       clip.frames.push_back(now);
     }
-    std::swap(values, previous);
+    std::copy(values, values + channels, previous.begin());
     ++frame;
   }
   if (frame != header.frame_count) {

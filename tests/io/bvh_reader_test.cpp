@@ -147,7 +147,7 @@ TEST(BvhReader, RepeatedValuesAndHemisphereFlipsGiveEachLinesTransform) {
   const std::string text = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition "
                            "Yposition Zposition Zrotation Xrotation Yrotation\n JOINT B\n {\n  "
                            "OFFSET 0 1 0\n  CHANNELS 3 Yrotation Xrotation Zrotation\n  End "
-                           "Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 8\n"
+                           "Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 12\n"
                            "Frame Time: 0.04\n"
                            "0 0 0 170 10 0 5 -20 30\n"
                            "-0 0 0 179 10 0 5 -20 30\n"
@@ -156,8 +156,13 @@ TEST(BvhReader, RepeatedValuesAndHemisphereFlipsGiveEachLinesTransform) {
                            "0 0 0 -170 10 0 5 -20 31\n"
                            "0 0 0 -170 10 0 -0 -20 31\n"
                            "0 0 0 -170 10 0 0 -20 31\n"
-                           "0 0 0 -170 10 0 0 -20 31\n";
-  expectFramesAsReadAlone(text, 8);
+                           "0 0 0 -170 10 0 0 -20 31\n"
+                           // Tokens that extend the previous one, or differ past byte 8 or 16.
+                           "0 0 0 -170 10 0 0 -20 311\n"
+                           "0 0 0 -170.000000001 10 0 0 -20 31.0000000000000001\n"
+                           "0 0 0 -170.000000002 10 0 0 -20 31.0000000000000002\n"
+                           "0 0 0 -170.000000002 10 0 0 -20 31.0000000000000002\n";
+  expectFramesAsReadAlone(text, 12);
 }
 
 TEST(BvhReaderShared, RokokoDanceFramesAsReadAlone) {
