@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -266,28 +267,36 @@ double fpsFromFrameTime(double frameTime) {
   return (nearest > 0.0 && std::abs(fps - nearest) <= kSnap) ? nearest : fps;
 }
 
+// rotation turned by `degrees` about the X, Y or Z axis (0, 1, 2) as turned by rotation
+// (intrinsic). The axis is a template argument so that each channel kind has its own product
+// without choosing the axis quaternion per value; the arithmetic is glm's product unchanged.
+template <int kAxis> glm::dquat turned(const glm::dquat& rotation, double degrees) {
+  // Single precision trigonometry (2x faster, error ~1e-7) for values stored as floats.
+  const float half = static_cast<float>(glm::radians(degrees) * 0.5);
+  const double s = std::sin(half);
+  const double c = std::cos(half);
+  return rotation * glm::dquat(c, kAxis == 0 ? s : 0.0, kAxis == 1 ? s : 0.0, kAxis == 2 ? s : 0.0);
+}
+
 // One joint's local transform from its values in a frame line (in file units, then scaled).
 Transform jointTransform(const BvhJoint& joint, const double* values, double scale) {
   glm::dvec3 translation = joint.offset;
   glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+  const double* mine = values + joint.first_channel;
   for (size_t i = 0; i < joint.channels.size(); ++i) {
-    const double value = values[joint.first_channel + static_cast<int>(i)];
-    const auto channel = static_cast<int>(joint.channels[i]);
-    if (channel < 3) {
-      translation[channel] = value;
-      continue;
-    }
-    if (value == 0.0) {
+    const double value = mine[i];
+    const Channel channel = joint.channels[i];
+    if (channel <= Channel::zPosition) {
+      translation[static_cast<int>(channel)] = value;
+    } else if (value == 0.0) {
       continue; // common in captures (fingers, unused axes): skip the trigonometry
+    } else if (channel == Channel::xRotation) {
+      rotation = turned<0>(rotation, value);
+    } else if (channel == Channel::yRotation) {
+      rotation = turned<1>(rotation, value);
+    } else {
+      rotation = turned<2>(rotation, value);
     }
-    // Single precision trigonometry (2x faster, error ~1e-7) for values stored as floats.
-    const float half = static_cast<float>(glm::radians(value) * 0.5);
-    const double s = std::sin(half);
-    const double c = std::cos(half);
-    // Intrinsic: each later channel rotates about the axis as turned by the earlier ones.
-    rotation = rotation * (channel == 3   ? glm::dquat(c, s, 0.0, 0.0)
-                           : channel == 4 ? glm::dquat(c, 0.0, s, 0.0)
-                                          : glm::dquat(c, 0.0, 0.0, s));
   }
   Transform out;
   out.translation = glm::vec3(translation * scale);
@@ -481,11 +490,13 @@ Result<MotionFile> readBvh(const std::filesystem::path& path, const BvhReadOptio
                                     " bytes, found " + std::to_string(size)};
   }
   std::ifstream in(path, std::ios::binary);
-  std::string text(ec ? 0 : size, '\0');
-  if (ec || !in.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+  // Not zero-filled first (a std::string would be): the read overwrites every byte.
+  const size_t bytes = ec ? 0 : static_cast<size_t>(size);
+  const std::unique_ptr<char[]> text = std::make_unique_for_overwrite<char[]>(bytes);
+  if (ec || !in.read(text.get(), static_cast<std::streamsize>(bytes))) {
     return Error{path.string(), "cannot read the file"};
   }
-  return parseBvh(text, path.string(), options);
+  return parseBvh(std::string_view(text.get(), bytes), path.string(), options);
 }
 
 } // namespace emotionize
