@@ -121,10 +121,11 @@ std::string describeToken(std::string_view token) {
     return "end of file";
   }
   constexpr size_t kMaxShown = 40;
-  if (token.size() > kMaxShown) {
-    return "'" + std::string(token.substr(0, kMaxShown)) + "...'";
-  }
-  return "'" + std::string(token) + "'";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string.
+  std::string shown = "'";
+  shown += token.substr(0, kMaxShown);
+  shown += token.size() > kMaxShown ? "...'" : "'";
+  return shown;
 }
 
 } // namespace emotionize
