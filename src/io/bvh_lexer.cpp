@@ -1,8 +1,35 @@
 #include "io/bvh_lexer.hpp"
 
+#include <bit>
 #include <charconv>
+#include <cstdint>
 
 namespace emotionize {
+
+namespace {
+
+// True when the token at `at` is `before` (ends where `before` ends, at whitespace). Compares
+// two 8-byte words (little-endian: the first byte is the lowest); tokens longer than 16 bytes or
+// within 16 bytes of the end are not compared (they are just read). `before` lies earlier in the
+// text, so its 16 bytes are readable too.
+bool sameToken(const char* at, const char* end, std::string_view before) {
+  constexpr size_t kWindow = 16;
+  const size_t n = before.size();
+  if (std::endian::native != std::endian::little || n == 0 || n > kWindow ||
+      static_cast<size_t>(end - at) <= kWindow) {
+    return false;
+  }
+  using decimal_detail::load8;
+  const auto lowBytes = [](size_t bytes) { // mask of the first `bytes` (0 to 8) bytes
+    return bytes >= 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * bytes)) - 1;
+  };
+  const std::uint64_t differ0 = (load8(at) ^ load8(before.data())) & lowBytes(n);
+  const std::uint64_t differ1 =
+      n <= 8 ? 0 : (load8(at + 8) ^ load8(before.data() + 8)) & lowBytes(n - 8);
+  return (differ0 | differ1) == 0 && BvhLexer::isSpace(at[n]);
+}
+
+} // namespace
 
 BvhLexer::BvhLexer(std::string_view text, std::string displayName)
     : pos_(text.data()), end_(text.data() + text.size()), lineStart_(text.data()),
@@ -75,7 +102,7 @@ Result<BvhLexer::LineNumbers> BvhLexer::lineNumbers(size_t count) {
     if (line.found < count) {
       std::string_view& token = lineTokens_[line.found];
       const char* end =
-          sameToken(at, token) ? at + token.size() : numberEnd(at, lineValues_[line.found]);
+          sameToken(at, end_, token) ? at + token.size() : numberEnd(at, lineValues_[line.found]);
       if (end == nullptr) {
         pos_ = at;
         return numberError();

@@ -10,8 +10,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <span>
 #include <string>
 #include <string_view>
@@ -108,28 +106,6 @@ private:
   }
   // Why the token at the cursor is no finite number.
   [[nodiscard]] Error numberError() const;
-  // True when the token at `at` is `before` (ends where `before` ends, at whitespace). Compares
-  // two 8-byte words; tokens longer than 16 bytes or near the end are not compared (they are
-  // just read). `before` lies earlier in the text, so its 16 bytes are readable too.
-  [[nodiscard]] bool sameToken(const char* at, std::string_view before) const {
-    constexpr size_t kWindow = 16;
-    const size_t n = before.size();
-    if (n == 0 || n > kWindow || static_cast<size_t>(end_ - at) <= kWindow) {
-      return false;
-    }
-    const auto word = [](const char* p) {
-      std::uint64_t w = 0;
-      std::memcpy(&w, p, sizeof w);
-      return w;
-    };
-    const auto lowBytes = [](size_t bytes) { // mask of the first `bytes` (0 to 8) bytes
-      return bytes >= 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * bytes)) - 1;
-    };
-    const std::uint64_t differ0 = (word(at) ^ word(before.data())) & lowBytes(n);
-    const std::uint64_t differ1 =
-        n <= 8 ? 0 : (word(at + 8) ^ word(before.data() + 8)) & lowBytes(n - 8);
-    return (differ0 | differ1) == 0 && isSpace(at[n]);
-  }
 
   const char* pos_;
   const char* end_;
