@@ -30,12 +30,14 @@ namespace decimal_detail {
 inline constexpr std::array<double, 23> kPowersOfTen = {
     1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
 inline bool isDigit(char c) {
   return static_cast<unsigned char>(c - '0') < 10;
 }
 
-// Word-at-a-time digit reading (a byte loop costs about 12 instructions per digit): 8 bytes
-// loaded little-endian, so the first character is the lowest byte.
+// Word-at-a-time digit reading (a byte loop costs about 12 instructions per digit). The word
+// functions below assume a little-endian load (the first character in the lowest byte); callers
+// use them only on little-endian hosts.
 inline std::uint64_t load8(const char* p) {
   std::uint64_t word = 0;
   std::memcpy(&word, p, sizeof word);
