@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -265,28 +267,36 @@ double fpsFromFrameTime(double frameTime) {
   return (nearest > 0.0 && std::abs(fps - nearest) <= kSnap) ? nearest : fps;
 }
 
+// rotation turned by `degrees` about the X, Y or Z axis (0, 1, 2) as turned by rotation
+// (intrinsic). The axis is a template argument so that each channel kind has its own product
+// without choosing the axis quaternion per value; the arithmetic is glm's product unchanged.
+template <int kAxis> glm::dquat turned(const glm::dquat& rotation, double degrees) {
+  // Single precision trigonometry (2x faster, error ~1e-7) for values stored as floats.
+  const float half = static_cast<float>(glm::radians(degrees) * 0.5);
+  const double s = std::sin(half);
+  const double c = std::cos(half);
+  return rotation * glm::dquat(c, kAxis == 0 ? s : 0.0, kAxis == 1 ? s : 0.0, kAxis == 2 ? s : 0.0);
+}
+
 // One joint's local transform from its values in a frame line (in file units, then scaled).
 Transform jointTransform(const BvhJoint& joint, const double* values, double scale) {
   glm::dvec3 translation = joint.offset;
   glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+  const double* mine = values + joint.first_channel;
   for (size_t i = 0; i < joint.channels.size(); ++i) {
-    const double value = values[joint.first_channel + static_cast<int>(i)];
-    const auto channel = static_cast<int>(joint.channels[i]);
-    if (channel < 3) {
-      translation[channel] = value;
-      continue;
-    }
-    if (value == 0.0) {
+    const double value = mine[i];
+    const Channel channel = joint.channels[i];
+    if (channel <= Channel::zPosition) {
+      translation[static_cast<int>(channel)] = value;
+    } else if (value == 0.0) {
       continue; // common in captures (fingers, unused axes): skip the trigonometry
+    } else if (channel == Channel::xRotation) {
+      rotation = turned<0>(rotation, value);
+    } else if (channel == Channel::yRotation) {
+      rotation = turned<1>(rotation, value);
+    } else {
+      rotation = turned<2>(rotation, value);
     }
-    // Single precision trigonometry (2x faster, error ~1e-7) for values stored as floats.
-    const float half = static_cast<float>(glm::radians(value) * 0.5);
-    const double s = std::sin(half);
-    const double c = std::cos(half);
-    // Intrinsic: each later channel rotates about the axis as turned by the earlier ones.
-    rotation = rotation * (channel == 3   ? glm::dquat(c, s, 0.0, 0.0)
-                           : channel == 4 ? glm::dquat(c, 0.0, s, 0.0)
-                                          : glm::dquat(c, 0.0, 0.0, s));
   }
   Transform out;
   out.translation = glm::vec3(translation * scale);
@@ -355,7 +365,21 @@ Result<MotionHeader> parseMotionHeader(BvhLexer& lex, const BvhHierarchy& hierar
   return header;
 }
 
-// Reads the frame lines into clip.frames: one line per frame, one value per channel.
+// True when a joint's values in this frame equal (bit for bit) those of the previous frame.
+bool sameValues(const double* now, const double* before, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    if (std::bit_cast<std::uint64_t>(now[i]) != std::bit_cast<std::uint64_t>(before[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Reads the frame lines into clip.frames: one line per frame, one value per channel. Rotations
+// are made hemisphere-continuous as the frames are filled (Clip::makeHemisphereContinuous's rule,
+// applied in the same order). A joint whose values repeat those of the previous frame (fingers,
+// End Sites, unused joints) gets the previous frame's transform: jointTransform is a function of
+// the values, and aligning q with a reference that is q or -q returns the reference.
 Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHeader& header,
                    double scale, Clip& clip) {
   const std::vector<BvhJoint>& joints = hierarchy.joints;
@@ -363,7 +387,7 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
   const std::string declared = std::to_string(header.frame_count) +
                                " frames (the Frames: count on line " +
                                std::to_string(header.frames_line) + ")";
-  std::vector<double> values(channels);
+  std::vector<double> previous(channels);
   clip.frames.reserve(static_cast<size_t>(header.frame_count) * joints.size());
   long long frame = 0;
   while (true) {
@@ -374,33 +398,33 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
     if (frame == header.frame_count) {
       return lex.error("expected " + declared + ", found more frame lines");
     }
-    size_t found = 0;
-    const char* firstExtra = nullptr;
-    while (!lex.atLineEnd()) {
-      if (found < channels) {
-        Result<double> value = lex.number();
-        if (!value) {
-          return value.error();
-        }
-        values[found] = *value;
-      } else {
-        if (firstExtra == nullptr) {
-          firstExtra = lex.position();
-        }
-        lex.skipToken();
-      }
-      ++found;
-      lex.skipLineSpace();
+    Result<BvhLexer::LineNumbers> line = lex.lineNumbers(channels);
+    if (!line) {
+      return line.error();
     }
-    if (found != channels) {
-      return lex.errorAt(firstExtra != nullptr ? firstExtra : lex.position(),
+    if (line->found != channels) {
+      return lex.errorAt(line->first_extra != nullptr ? line->first_extra : lex.position(),
                          "expected " + std::to_string(channels) +
                              " values (one per channel) in frame " + std::to_string(frame) +
-                             ", found " + std::to_string(found));
+                             ", found " + std::to_string(line->found));
     }
+    const double* values = line->values.data();
     for (const BvhJoint& joint : joints) {
-      clip.frames.push_back(jointTransform(joint, values.data(), scale));
+      const double* mine = values + joint.first_channel;
+      if (frame == 0) {
+        clip.frames.push_back(jointTransform(joint, values, scale));
+        continue;
+      }
+      const Transform& before = clip.frames[clip.frames.size() - joints.size()];
+      if (sameValues(mine, previous.data() + joint.first_channel, joint.channels.size())) {
+        clip.frames.push_back(before);
+        continue;
+      }
+      Transform now = jointTransform(joint, values, scale);
+      now.rotation = alignHemisphere(now.rotation, before.rotation);
+      clip.frames.push_back(now);
     }
+    std::copy(values, values + channels, previous.begin());
     ++frame;
   }
   if (frame != header.frame_count) {
@@ -440,7 +464,6 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   if (Status status = parseFrames(lex, *hierarchy, *header, units.scale, clip); !status) {
     return status.error();
   }
-  clip.makeHemisphereContinuous();
 
   MotionFile file;
   file.path = displayName;
@@ -467,11 +490,13 @@ Result<MotionFile> readBvh(const std::filesystem::path& path, const BvhReadOptio
                                     " bytes, found " + std::to_string(size)};
   }
   std::ifstream in(path, std::ios::binary);
-  std::string text(ec ? 0 : size, '\0');
-  if (ec || !in.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+  // Not zero-filled first (a std::string would be): the read overwrites every byte.
+  const size_t bytes = ec ? 0 : static_cast<size_t>(size);
+  const std::unique_ptr<char[]> text = std::make_unique_for_overwrite<char[]>(bytes);
+  if (ec || !in.read(text.get(), static_cast<std::streamsize>(bytes))) {
     return Error{path.string(), "cannot read the file"};
   }
-  return parseBvh(text, path.string(), options);
+  return parseBvh(std::string_view(text.get(), bytes), path.string(), options);
 }
 
 } // namespace emotionize
