@@ -40,8 +40,11 @@ Transform transformFromMatrix(const glm::mat4& m) {
 }
 
 float angleBetween(const glm::quat& a, const glm::quat& b) {
-  const float d = std::min(1.0F, std::abs(glm::dot(a, b)));
-  return 2.0F * std::acos(d);
+  // From the relative rotation's vector and scalar parts rather than acos(|dot|): near 0 the
+  // dot rounds to a float step below 1, and acos of that is already 0.04 degrees.
+  const glm::quat relative = glm::conjugate(a) * b;
+  const float sine = glm::length(glm::vec3(relative.x, relative.y, relative.z));
+  return 2.0F * std::atan2(sine, std::abs(relative.w));
 }
 
 } // namespace emotionize

@@ -62,7 +62,8 @@ inline glm::vec3 Transform::apply(const glm::vec3& point) const {
   return out;
 }
 
-// Angle in radians of the rotation between two unit quaternions, in [0, pi].
+// Angle in radians of the rotation between two unit quaternions, in [0, pi]; accurate down to
+// float rounding of the quaternions themselves (0 for equal ones).
 [[nodiscard]] float angleBetween(const glm::quat& a, const glm::quat& b);
 
 } // namespace emotionize
