@@ -4,74 +4,21 @@
 #include <cmath>
 
 #include "core/pose.hpp"
+#include "emotion/amplitude.hpp"
 #include "emotion/body_frame.hpp"
 #include "segment/effector_signals.hpp"
 
 namespace emotionize {
 namespace {
 
-// Weights of frames start..end by the path they cover (half the step on each side, steps[i]
-// from frame start + i to the next): sums weighted so do not change when a time warp lingers
-// in one part of a period.
-std::vector<double> pathWeights(const std::vector<double>& steps) {
-  std::vector<double> weight(steps.size() + 1, 0.0);
-  for (size_t i = 0; i < steps.size(); ++i) {
-    weight[i] += 0.5 * steps[i];
-    weight[i + 1] += 0.5 * steps[i];
-  }
-  return weight;
-}
-
-// Path-weighted mean angle (degrees) of `joint`'s local rotation from its path-weighted mean
-// over frames start..end.
-double rotationAmplitude(const Clip& clip, int joint, int start, int end) {
-  std::vector<double> steps;
-  for (int k = start; k < end; ++k) {
-    steps.push_back(angleBetween(clip.local(k, joint).rotation, clip.local(k + 1, joint).rotation));
-  }
-  const std::vector<double> weight = pathWeights(steps);
-  glm::dvec4 sum(0.0);
-  double total = 0.0;
+// Joint `joint`'s local rotations over frames start..end.
+std::vector<glm::quat> rotationTrack(const Clip& clip, int joint, int start, int end) {
+  std::vector<glm::quat> track;
+  track.reserve(static_cast<size_t>(end - start + 1));
   for (int k = start; k <= end; ++k) {
-    const glm::quat q = clip.local(k, joint).rotation; // hemisphere-continuous track
-    sum += weight[k - start] * glm::dvec4(q.x, q.y, q.z, q.w);
-    total += weight[k - start];
+    track.push_back(clip.local(k, joint).rotation); // hemisphere-continuous
   }
-  if (total < 1e-9) {
-    return 0.0;
-  }
-  sum = glm::normalize(sum);
-  const glm::quat mean(static_cast<float>(sum.w), static_cast<float>(sum.x),
-                       static_cast<float>(sum.y), static_cast<float>(sum.z));
-  double amplitude = 0.0;
-  for (int k = start; k <= end; ++k) {
-    amplitude += weight[k - start] * angleBetween(clip.local(k, joint).rotation, mean);
-  }
-  return glm::degrees(amplitude / total);
-}
-
-// The same for a scalar track (metres).
-double scalarAmplitude(const std::vector<double>& value, int start, int end) {
-  std::vector<double> steps;
-  for (int k = start; k < end; ++k) {
-    steps.push_back(std::abs(value[k + 1] - value[k]));
-  }
-  const std::vector<double> weight = pathWeights(steps);
-  double mean = 0.0;
-  double total = 0.0;
-  for (int k = start; k <= end; ++k) {
-    mean += weight[k - start] * value[k];
-    total += weight[k - start];
-  }
-  if (total < 1e-12) {
-    return 0.0;
-  }
-  mean /= total;
-  double amplitude = 0.0;
-  for (int k = start; k <= end; ++k) {
-    amplitude += weight[k - start] * std::abs(value[k] - mean);
-  }
-  return amplitude / total;
+  return track;
 }
 
 void measureRange(const Clip& clip, const HumanoidMapping& mapping, const Segmentation& seg,
@@ -85,7 +32,8 @@ void measureRange(const Clip& clip, const HumanoidMapping& mapping, const Segmen
     }
     const auto category = static_cast<size_t>(info.category);
     for (const Period& period : seg.periods) {
-      sum[category] += rotationAmplitude(clip, joint, period.start_frame, period.end_frame);
+      sum[category] +=
+          rotationAmplitudeDeg(rotationTrack(clip, joint, period.start_frame, period.end_frame));
       ++count[category];
     }
   }
@@ -199,7 +147,8 @@ void measureMotion(const Clip& clip, const HumanoidMapping& mapping, const Segme
     }
     double sum = 0.0;
     for (const Period& period : seg.periods) {
-      sum += scalarAmplitude(height, period.start_frame, period.end_frame);
+      sum += scalarAmplitude(std::span<const double>(height).subspan(
+          period.start_frame, period.end_frame - period.start_frame + 1));
     }
     out.bounce_amplitude_m = sum / static_cast<double>(seg.periods.size());
   }

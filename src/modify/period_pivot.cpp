@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace emotionize {
 namespace {
 
-// Each side of a boundary, the cross-fade covers this share of the shorter period.
+// The most of a period one cross-fade may cover, as a share of its length.
 constexpr double kFadeShare = 0.1;
 
 float smoothstep(double t) {
@@ -14,18 +15,27 @@ float smoothstep(double t) {
   return static_cast<float>(c * c * (3.0 - 2.0 * c));
 }
 
-// Cross-fades from period `a` into `b` around `boundary` (a frame, possibly outside the clip
-// for the loop seam), over half-width `half` frames.
-void fade(std::vector<PivotBlend>& blend, int a, int b, double boundary, double half) {
+// How far the cross-fade between periods of swings `a` and `b` moves from the boundary towards
+// `b`, in half-widths: from 0 for equal swings to 1/2 when one side is still, so at most 3/4 of
+// it lies in the period that swings more. Farther (wholly inside it) would pin that period's
+// boundary frames to the neighbours' pivots, and its swing would then shrink only from the
+// inside, moving the middle of its range (the posture measure) instead of its ends.
+double fadeShift(double a, double b) {
+  return a + b > 0.0 ? 0.5 * (b - a) / (a + b) : 0.0;
+}
+
+// Cross-fades from period `a` into `b` over half-width `half` frames around `centre` (a frame,
+// possibly outside the clip for the loop seam).
+void fade(std::vector<PivotBlend>& blend, int a, int b, double centre, double half) {
   if (half <= 0.0) {
     return;
   }
   const int frameCount = static_cast<int>(blend.size());
-  const int first = std::max(0, static_cast<int>(std::ceil(boundary - half)));
-  const int last = std::min(frameCount - 1, static_cast<int>(std::floor(boundary + half)));
+  const int first = std::max(0, static_cast<int>(std::ceil(centre - half)));
+  const int last = std::min(frameCount - 1, static_cast<int>(std::floor(centre + half)));
   for (int k = first; k <= last; ++k) {
-    if (std::abs(k - boundary) < half) {
-      blend[k] = {a, b, smoothstep((k - boundary + half) / (2.0 * half))};
+    if (std::abs(k - centre) < half) {
+      blend[k] = {a, b, smoothstep((k - centre + half) / (2.0 * half))};
     }
   }
 }
@@ -33,7 +43,7 @@ void fade(std::vector<PivotBlend>& blend, int a, int b, double boundary, double 
 } // namespace
 
 std::vector<PivotBlend> periodPivotBlend(const std::vector<Period>& periods, int frameCount,
-                                         bool loop) {
+                                         bool loop, const std::vector<double>& swing) {
   std::vector<PivotBlend> blend(static_cast<size_t>(std::max(frameCount, 0)));
   const int count = static_cast<int>(periods.size());
   for (int i = 0; i < count; ++i) {
@@ -45,13 +55,21 @@ std::vector<PivotBlend> periodPivotBlend(const std::vector<Period>& periods, int
   const auto length = [&](int i) {
     return static_cast<double>(periods[i].end_frame - periods[i].start_frame);
   };
+  // The fade from period a into b around each of `boundaries`.
+  const auto between = [&](int a, int b, std::initializer_list<double> boundaries) {
+    // Each period's part of the fade, (1 -+ s) half-widths, stays within kFadeShare of it.
+    const double s = fadeShift(swing[a], swing[b]);
+    const double half = kFadeShare * std::min(length(a) / (1.0 - s), length(b) / (1.0 + s));
+    const double shift = half * s;
+    for (const double boundary : boundaries) {
+      fade(blend, a, b, boundary + shift, half);
+    }
+  };
   for (int i = 0; i + 1 < count; ++i) {
-    fade(blend, i, i + 1, periods[i].end_frame, kFadeShare * std::min(length(i), length(i + 1)));
+    between(i, i + 1, {static_cast<double>(periods[i].end_frame)});
   }
   if (loop && count > 1) {
-    const double half = kFadeShare * std::min(length(count - 1), length(0));
-    fade(blend, count - 1, 0, 0.0, half);
-    fade(blend, count - 1, 0, frameCount - 1, half);
+    between(count - 1, 0, {0.0, static_cast<double>(frameCount - 1)});
   }
   return blend;
 }

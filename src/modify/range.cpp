@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "emotion/amplitude.hpp"
+#include "modify/period_factor.hpp"
 #include "modify/period_pivot.hpp"
 
 namespace emotionize {
@@ -16,21 +18,54 @@ glm::quat pivotAt(const std::vector<glm::quat>& means, const PivotBlend& blend) 
                                    blend.weight));
 }
 
-void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods,
-                const std::vector<PivotBlend>& blend, double factor) {
-  std::vector<glm::quat> means;
-  means.reserve(periods.size());
-  std::vector<glm::quat> samples;
-  for (const Period& period : periods) {
-    samples.clear();
-    for (int k = period.start_frame; k <= period.end_frame; ++k) {
-      samples.push_back(clip.local(k, joint).rotation);
-    }
-    means.push_back(meanRotation(samples));
+// Every period's target: its measured amplitude when scaled about its own mean throughout.
+void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool loop,
+                double factor) {
+  const int frameCount = clip.frameCount();
+  std::vector<glm::quat> input(static_cast<size_t>(frameCount));
+  for (int k = 0; k < frameCount; ++k) {
+    input[k] = clip.local(k, joint).rotation;
   }
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    glm::quat& rotation = clip.local(k, joint).rotation;
-    rotation = scaleRotationAbout(rotation, pivotAt(means, blend[k]), factor);
+  std::vector<glm::quat> means;
+  std::vector<double> swing;
+  means.reserve(periods.size());
+  swing.reserve(periods.size());
+  for (const Period& period : periods) {
+    const auto track = std::span<const glm::quat>(input).subspan(
+        period.start_frame, period.end_frame - period.start_frame + 1);
+    means.push_back(pathWeightedMean(track).mean);
+    swing.push_back(rotationAmplitudeDeg(track));
+  }
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, frameCount, loop, swing);
+  std::vector<glm::quat> pivot(static_cast<size_t>(frameCount));
+  for (int k = 0; k < frameCount; ++k) {
+    pivot[k] = pivotAt(means, blend[k]);
+  }
+  std::vector<glm::quat> scaled;
+  // Period p's frames scaled about `pivotOf(k)` by `factorOf(k)`, measured.
+  const auto measure = [&](const Period& period, auto pivotOf, auto factorOf) {
+    scaled.clear();
+    for (int k = period.start_frame; k <= period.end_frame; ++k) {
+      const glm::quat q = scaleRotationAbout(input[k], pivotOf(k), factorOf(k));
+      scaled.push_back(scaled.empty() ? q : alignHemisphere(q, scaled.back()));
+    }
+    return rotationAmplitudeDeg(scaled);
+  };
+  std::vector<double> target;
+  target.reserve(periods.size());
+  for (size_t p = 0; p < periods.size(); ++p) {
+    target.push_back(measure(
+        periods[p], [&](int) { return means[p]; }, [&](int) { return factor; }));
+  }
+  const std::vector<double> g = solvePeriodFactors(
+      blend, static_cast<int>(periods.size()), factor, target,
+      [&](int p, const std::vector<double>& perFrame) {
+        return measure(
+            periods[p], [&](int k) { return pivot[k]; }, [&](int k) { return perFrame[k]; });
+      });
+  const std::vector<double> perFrame = frameFactors(blend, g);
+  for (int k = 0; k < frameCount; ++k) {
+    clip.local(k, joint).rotation = scaleRotationAbout(input[k], pivot[k], perFrame[k]);
   }
 }
 
@@ -44,25 +79,43 @@ Transform parentModel(const Clip& clip, int frame, int joint) {
 }
 
 void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Period>& periods,
-                 const std::vector<PivotBlend>& blend, double factor) {
+                 bool loop, double factor) {
   std::vector<Transform> parents(static_cast<size_t>(clip.frameCount()));
   std::vector<double> height(static_cast<size_t>(clip.frameCount()));
   for (int k = 0; k < clip.frameCount(); ++k) {
     parents[k] = parentModel(clip, k, hips);
     height[k] = glm::dot(parents[k].apply(clip.local(k, hips).translation), up);
   }
+  // Scaling a period about its own mean scales its measured amplitude by exactly `factor`.
   std::vector<double> means;
+  std::vector<double> swing;
+  std::vector<double> target;
   for (const Period& period : periods) {
-    double sum = 0.0;
-    for (int k = period.start_frame; k <= period.end_frame; ++k) {
-      sum += height[k];
-    }
-    means.push_back(sum / (period.end_frame - period.start_frame + 1));
+    const auto track = std::span<const double>(height).subspan(
+        period.start_frame, period.end_frame - period.start_frame + 1);
+    means.push_back(pathWeightedMean(track).mean);
+    swing.push_back(scalarAmplitude(track));
+    target.push_back(factor * swing.back());
   }
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, clip.frameCount(), loop, swing);
+  std::vector<double> pivot(height.size());
   for (int k = 0; k < clip.frameCount(); ++k) {
     const PivotBlend& b = blend[k];
-    const double pivot = means[b.period_a] + b.weight * (means[b.period_b] - means[b.period_a]);
-    const auto change = static_cast<float>((factor - 1.0) * (height[k] - pivot));
+    pivot[k] = means[b.period_a] + b.weight * (means[b.period_b] - means[b.period_a]);
+  }
+  std::vector<double> scaled;
+  const std::vector<double> g =
+      solvePeriodFactors(blend, static_cast<int>(periods.size()), factor, target,
+                         [&](int p, const std::vector<double>& perFrame) {
+                           scaled.clear();
+                           for (int k = periods[p].start_frame; k <= periods[p].end_frame; ++k) {
+                             scaled.push_back(pivot[k] + perFrame[k] * (height[k] - pivot[k]));
+                           }
+                           return scalarAmplitude(scaled);
+                         });
+  const std::vector<double> perFrame = frameFactors(blend, g);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const auto change = static_cast<float>((perFrame[k] - 1.0) * (height[k] - pivot[k]));
     // The model-space shift along up, expressed in the parent's space.
     const glm::vec3 local = glm::inverse(parents[k].rotation) * (change * up) / parents[k].scale;
     clip.local(k, hips).translation += local;
@@ -70,23 +123,6 @@ void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Pe
 }
 
 } // namespace
-
-glm::quat meanRotation(const std::vector<glm::quat>& rotations) {
-  if (rotations.empty()) {
-    return {1.0F, 0.0F, 0.0F, 0.0F};
-  }
-  glm::vec4 sum(0.0F);
-  for (const glm::quat& q : rotations) {
-    const glm::quat aligned = alignHemisphere(q, rotations.front());
-    sum += glm::vec4(aligned.x, aligned.y, aligned.z, aligned.w);
-  }
-  const float length = glm::length(sum);
-  if (length < 1e-12F) {
-    return rotations.front();
-  }
-  sum /= length;
-  return {sum.w, sum.x, sum.y, sum.z};
-}
 
 glm::quat scaleRotationAbout(const glm::quat& q, const glm::quat& pivot, double factor) {
   const glm::quat delta = alignHemisphere(glm::inverse(pivot) * q, glm::quat(1, 0, 0, 0));
@@ -108,20 +144,19 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
   if (clip.frameCount() == 0 || segmentation.periods.empty()) {
     return;
   }
-  const std::vector<PivotBlend> blend =
-      periodPivotBlend(segmentation.periods, clip.frameCount(), isLoop(clip));
+  const bool loop = isLoop(clip);
   for (const RoleInfo& info : roleTable()) {
     const int joint = mapping.joint(info.role);
     const double factor = settings.scaleFor(info.role);
     if (joint >= 0 && joint < clip.jointCount() && factor != 1.0) {
-      scaleJoint(clip, joint, segmentation.periods, blend, factor);
+      scaleJoint(clip, joint, segmentation.periods, loop, factor);
     }
   }
   const int hips = mapping.joint(Role::hips);
   if (hips >= 0 && hips < clip.jointCount() && settings.bounce_scale != 1.0) {
     // Height is along the clip's +Y (the Clip convention), not the character's up, which leans
     // with the body and would mix forward travel into the bounce.
-    scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, blend,
+    scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, loop,
                 settings.bounce_scale);
   }
   clip.makeHemisphereContinuous();

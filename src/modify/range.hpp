@@ -1,10 +1,14 @@
 #pragma once
 // The range modifier. For every mapped joint, its local rotation's deviation from the pivot
-// (the mean local rotation of the frame's period, emotion/period_pivot.hpp) is scaled: the
-// deviation's angle about its own axis, shortest arc, is multiplied by the joint's factor
+// (the path-weighted mean local rotation of the frame's period, the mean the range measure
+// uses, emotion/amplitude.hpp; cross-faded near boundaries, modify/period_pivot.hpp) is scaled:
+// the deviation's angle about its own axis, shortest arc, is multiplied by the joint's factor
 // (RangeSettings::scaleFor(role)). 1 keeps the joint as it is, 0 holds the period's mean pose,
 // 2 doubles every swing. The hips' vertical position is scaled the same way about its period
 // mean height (bounce_scale), in model space along +Y (the clip's up).
+// Where the pivot cross-fades, its travel adds to the swing; each period's factor is adjusted
+// (modify/period_factor.hpp) so that the period measures what scaling it about its own mean
+// throughout would: the asked factor, as the report measures it.
 // Unmapped joints (fingers, props) and translations other than the hips' are untouched.
 // Rotations stay hemisphere-continuous.
 
@@ -18,10 +22,6 @@ namespace emotionize {
 // `segmentation` tiles `clip`'s frames.
 void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& segmentation,
                 const RangeSettings& settings);
-
-// The mean of unit quaternions (each aligned to the first's hemisphere, summed, normalized):
-// the chordal mean, close to the geodesic one for the spreads of one period's motion.
-[[nodiscard]] glm::quat meanRotation(const std::vector<glm::quat>& rotations);
 
 // pivot · (pivot⁻¹ · q)^factor, the shortest arc.
 [[nodiscard]] glm::quat scaleRotationAbout(const glm::quat& q, const glm::quat& pivot,

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/pose.hpp"
+#include "emotion/amplitude.hpp"
 #include "modify/period_pivot.hpp"
 #include "modify/range.hpp"
 #include "modify/synthetic_humanoid.hpp"
@@ -36,12 +37,13 @@ TEST(Range, FactorZeroHoldsThePeriodMeanPose) {
   for (int k = 0; k < h.clip.frameCount(); ++k) {
     samples.push_back(h.clip.local(k, arm).rotation);
   }
-  const glm::quat mean = meanRotation(samples);
+  const glm::quat mean = pathWeightedMean(samples).mean;
   for (int k = 0; k < clip.frameCount(); ++k) {
     EXPECT_LT(test::quatDistance(clip.local(k, arm).rotation, mean), 1e-5F) << "frame " << k;
   }
-  // Two full cosine cycles average to zero; the repeated end frame adds -20/61 degrees.
-  EXPECT_NEAR(angleAboutX(mean), -20.0F / 61.0F, 1e-3F);
+  // Weighted by path, two full cosine cycles average to zero (the first and last frames each
+  // weigh half a step, so the repeated end frame does not count twice).
+  EXPECT_NEAR(angleAboutX(mean), 0.0F, 1e-3F);
 }
 
 TEST(Range, FactorTwoDoublesASwingAboutItsMean) {
@@ -51,7 +53,7 @@ TEST(Range, FactorTwoDoublesASwingAboutItsMean) {
   settings.scale_B = 2.0;
   applyRange(clip, h.mapping, onePeriod(clip), settings);
   const int arm = h.mapping.joint(Role::rightUpperArm);
-  const float mean = -20.0F / 61.0F; // see FactorZeroHoldsThePeriodMeanPose
+  const float mean = 0.0F; // see FactorZeroHoldsThePeriodMeanPose
   for (int k = 0; k < clip.frameCount(); ++k) {
     EXPECT_NEAR(angleAboutX(clip.local(k, arm).rotation),
                 mean + 2.0F * (angleAboutX(h.clip.local(k, arm).rotation) - mean), 1e-2F)
@@ -71,8 +73,8 @@ TEST(Range, RoleOverrideBeatsTheCategory) {
   applyRange(clip, h.mapping, onePeriod(clip), settings);
   const int arm = h.mapping.joint(Role::rightUpperArm);
   const int leg = h.mapping.joint(Role::leftUpperLeg);
-  // The left thigh swings with the right arm: both average -20/61 degrees over the clip.
-  const float armMean = -20.0F / 61.0F;
+  // The left thigh swings with the right arm: both average 0 degrees over the clip.
+  const float armMean = 0.0F;
   EXPECT_NEAR(angleAboutX(clip.local(7, arm).rotation),
               armMean + 0.5F * (angleAboutX(h.clip.local(7, arm).rotation) - armMean), 1e-2F);
   EXPECT_NEAR(angleAboutX(clip.local(7, leg).rotation),
@@ -91,7 +93,7 @@ TEST(Range, PivotIsThePeriodMeanAwayFromBoundariesAndContinuousAcrossThem) {
   for (int k = 15; k <= 30; ++k) {
     samples.push_back(h.clip.local(k, arm).rotation);
   }
-  const glm::quat mean = meanRotation(samples);
+  const glm::quat mean = pathWeightedMean(samples).mean;
   for (int k = 19; k <= 26; ++k) {
     EXPECT_LT(test::quatDistance(clip.local(k, arm).rotation, mean), 1e-5F) << "frame " << k;
   }
@@ -105,6 +107,52 @@ TEST(Range, PivotIsThePeriodMeanAwayFromBoundariesAndContinuousAcrossThem) {
   }
 }
 
+// A gesture: raise the arm 60 degrees (frames 0..15), hold it with a 5-degree wiggle, lower it
+// (45..60). The hold's mean is 30 degrees from the raise's and the lower's: scaled by 0.7, the
+// pivot's travel through the fades alone (0.3 · 30 degrees) would be over three times the
+// hold's own swing (2.5 degrees measured).
+TEST(Range, EveryPeriodMeasuresTheAskedFactorNextToVeryDifferentMeans) {
+  auto h = syntheticHumanoid();
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  for (int k = 0; k <= 60; ++k) {
+    const float raise = glm::smoothstep(0.0F, 15.0F, static_cast<float>(k)) -
+                        glm::smoothstep(45.0F, 60.0F, static_cast<float>(k));
+    const float wiggle =
+        k > 15 && k < 45 ? 5.0F * std::sin(static_cast<float>(k - 15) * 0.4F) : 0.0F;
+    h.clip.local(k, arm).rotation = test::aboutX(60.0F * raise + wiggle);
+  }
+  Segmentation gesture = h.segmentation;
+  gesture.periods = {{0, 15, PeriodCategory::outgoing, 0.0F, 0.0F},
+                     {15, 45, PeriodCategory::hold, 0.0F, 0.0F},
+                     {45, 60, PeriodCategory::incoming, 0.0F, 0.0F}};
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_B = 0.7;
+  applyRange(clip, h.mapping, gesture, settings);
+  const auto amplitude = [&](const Clip& c, const Period& p) {
+    std::vector<glm::quat> track;
+    for (int k = p.start_frame; k <= p.end_frame; ++k) {
+      track.push_back(c.local(k, arm).rotation);
+    }
+    return rotationAmplitudeDeg(track);
+  };
+  for (const Period& p : gesture.periods) {
+    EXPECT_NEAR(amplitude(clip, p) / amplitude(h.clip, p), 0.7, 0.7e-2)
+        << "period " << p.start_frame << ".." << p.end_frame;
+  }
+  float largestStep = 0.0F;
+  for (int k = 1; k <= 60; ++k) {
+    largestStep = std::max(largestStep, angleBetween(h.clip.local(k, arm).rotation,
+                                                     h.clip.local(k - 1, arm).rotation));
+  }
+  // No step: within twice the source's largest, as for PivotIsThePeriodMean... above.
+  for (int k = 1; k <= 60; ++k) {
+    EXPECT_LT(angleBetween(clip.local(k, arm).rotation, clip.local(k - 1, arm).rotation),
+              2.0F * largestStep)
+        << "frame " << k;
+  }
+}
+
 TEST(Range, BounceScalesHipsHeightAboutItsPeriodMean) {
   const auto h = syntheticHumanoid();
   Clip clip = h.clip;
@@ -113,11 +161,11 @@ TEST(Range, BounceScalesHipsHeightAboutItsPeriodMean) {
   const Segmentation whole = onePeriod(clip);
   applyRange(clip, h.mapping, whole, settings);
   const int hips = h.mapping.joint(Role::hips);
-  double mean = 0.0;
+  std::vector<double> height;
   for (int k = 0; k < clip.frameCount(); ++k) {
-    mean += h.clip.local(k, hips).translation.y;
+    height.push_back(h.clip.local(k, hips).translation.y);
   }
-  mean /= clip.frameCount();
+  const double mean = pathWeightedMean(height).mean;
   for (int k = 0; k < clip.frameCount(); ++k) {
     const double before = h.clip.local(k, hips).translation.y - mean;
     EXPECT_NEAR(clip.local(k, hips).translation.y - mean, 2.0 * before, 1e-5) << "frame " << k;
@@ -145,7 +193,7 @@ TEST(Range, LoopStaysALoopAndOutputIsValid) {
 
 TEST(PeriodPivot, BlendsSymmetricallyAtBoundaries) {
   const std::vector<Period> periods = {{0, 10}, {10, 20}};
-  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 21, false);
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 21, false, {1.0, 1.0});
   EXPECT_EQ(blend[5].period_a, 0);
   EXPECT_EQ(blend[5].weight, 0.0F);
   EXPECT_EQ(blend[10].period_a, 0);
@@ -153,6 +201,26 @@ TEST(PeriodPivot, BlendsSymmetricallyAtBoundaries) {
   EXPECT_FLOAT_EQ(blend[10].weight, 0.5F);
   EXPECT_EQ(blend[15].period_a, 1);
   EXPECT_EQ(blend[15].period_b, 1);
+}
+
+TEST(PeriodPivot, LeansIntoThePeriodThatSwingsMore) {
+  const std::vector<Period> periods = {{0, 35}, {35, 80}};
+  // Period 0 still: shift s = 1/2, half-width 0.1 · min(35 / 0.5, 45 / 1.5) = 3 frames, centred
+  // at 36.5: the fade reaches 1.5 frames into period 0 and 4.5 (its 10%) into period 1.
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 81, false, {0.0, 5.0});
+  EXPECT_EQ(blend[33].period_b, 0);
+  EXPECT_EQ(blend[34].period_b, 1);
+  EXPECT_LT(blend[35].weight, 0.25F);
+  EXPECT_GT(blend[39].weight, 0.9F);
+  EXPECT_EQ(blend[40].period_a, 1);
+  EXPECT_EQ(blend[40].period_b, 1);
+  // Period 1 still: half-width 0.1 · 35 / 1.5, centred at 33.83, 3.5 frames into period 0.
+  const std::vector<PivotBlend> mirrored = periodPivotBlend(periods, 81, false, {5.0, 0.0});
+  EXPECT_EQ(mirrored[31].period_b, 0);
+  EXPECT_EQ(mirrored[32].period_b, 1);
+  EXPECT_GT(mirrored[35].weight, 0.75F);
+  EXPECT_EQ(mirrored[36].period_b, 1);
+  EXPECT_EQ(mirrored[37].period_a, 1);
 }
 
 } // namespace

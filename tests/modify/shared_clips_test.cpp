@@ -5,14 +5,13 @@
 // the range modifier's floor bends the response; they are fitted on the measured change, not
 // the asked one (analysis/calibration.hpp), so they are checked by the calibration tests.
 //
-// Known limit, measured: on gestures segmented into a few long, one-directional periods
-// (bye: raise 0-25, wave 25-80, lower 80-110; bow: 0-20, 20-108, 108-137) the period means
-// differ a lot, and the extremes of the motion sit on the period boundaries where the range
-// pivot cross-fades between them; sad's scale_B 0.7 then measures 0.78 (bye) and 0.85 (bow).
-// The same holds for CesiumMan's short walk loop (few periods, each boundary an extreme):
-// sad's 0.7 measures 0.79 to 0.81 in range and bounce. The Bandai Namco walk and run, whose
-// many periods are half-cycles with similar means, meet 10%; gestures and CesiumMan are held
-// to 25% in range (tempo and posture to 10% everywhere).
+// The clips cover both kinds of segmentation: the Bandai Namco walk and run (many half-cycle
+// periods with similar means), gestures segmented into a few long one-directional periods
+// (bye: raise 0-25, wave 25-80, lower 80-110; bow: 0-20, 20-108, 108-137) whose means differ by
+// more than their swings, and CesiumMan's short walk loop (a 6-frame remainder at the seam).
+// On the latter the range pivot's cross-fades used to add up to a third of a period's swing
+// (sad's scale_B 0.7 measured 0.78 to 0.85); the range modifier now places the fades and
+// solves each period's factor so that the measured amplitude is the asked one.
 
 #include <gtest/gtest.h>
 
@@ -78,7 +77,7 @@ void expectWithin(double measured, double asked, double relative, double absolut
   EXPECT_NEAR(measured, asked, std::max(relative * std::abs(asked), absolute)) << what;
 }
 
-void checkClip(const std::string& relative, double rangeTolerance) {
+void checkClip(const std::string& relative) {
   const Loaded in = load(relative);
   for (const char* name : {"angry", "sad", "happy"}) {
     const Result<EmotionProfile> profile =
@@ -105,13 +104,13 @@ void checkClip(const std::string& relative, double rangeTolerance) {
       if (category["before_deg"].get<double>() < 2.0) {
         continue; // nearly still: no ratio to speak of
       }
-      expectWithin(category["ratio"].get<double>(), askedScale(profile->range, c), rangeTolerance,
-                   0.0, where + "range " + std::string(categoryName(c)));
+      expectWithin(category["ratio"].get<double>(), askedScale(profile->range, c), 0.1, 0.0,
+                   where + "range " + std::string(categoryName(c)));
     }
     // Gestures stand still: their hips move by a millimetre or less, no bounce to scale.
     if (measured["range"]["bounce"]["before_m"].get<double>() >= 0.005) {
       expectWithin(measured["range"]["bounce"]["ratio"].get<double>(), profile->range.bounce_scale,
-                   rangeTolerance, 0.0, where + "bounce");
+                   0.1, 0.0, where + "bounce");
     }
     using enum PostureGroup;
     expectWithin(measured["posture"]["spine_pitch_deg"]["change"].get<double>(),
@@ -123,32 +122,32 @@ void checkClip(const std::string& relative, double rangeTolerance) {
 
 TEST(SharedClips, WalkMatchesTheProfiles) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco/calibration/dataset-1_walk_normal_001.bvh");
-  checkClip("bandai-namco/calibration/dataset-1_walk_normal_001.bvh", 0.1);
+  checkClip("bandai-namco/calibration/dataset-1_walk_normal_001.bvh");
 }
 
 TEST(SharedClips, WaveMatchesTheProfiles) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco/calibration/dataset-1_bye_normal_001.bvh");
-  checkClip("bandai-namco/calibration/dataset-1_bye_normal_001.bvh", 0.25);
+  checkClip("bandai-namco/calibration/dataset-1_bye_normal_001.bvh");
 }
 
 TEST(SharedClips, RunMatchesTheProfiles) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco/calibration/dataset-1_run_normal_001.bvh");
-  checkClip("bandai-namco/calibration/dataset-1_run_normal_001.bvh", 0.1);
+  checkClip("bandai-namco/calibration/dataset-1_run_normal_001.bvh");
 }
 
 TEST(SharedClips, BowMatchesTheProfiles) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco/calibration/dataset-1_bow_normal_001.bvh");
-  checkClip("bandai-namco/calibration/dataset-1_bow_normal_001.bvh", 0.25);
+  checkClip("bandai-namco/calibration/dataset-1_bow_normal_001.bvh");
 }
 
 TEST(SharedClips, GuideMatchesTheProfiles) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco/calibration/dataset-1_guide_normal_001.bvh");
-  checkClip("bandai-namco/calibration/dataset-1_guide_normal_001.bvh", 0.25);
+  checkClip("bandai-namco/calibration/dataset-1_guide_normal_001.bvh");
 }
 
 TEST(SharedClips, GltfCharacterMatchesTheProfiles) {
   EMOTIONIZE_REQUIRE_SHARED("gltf/CesiumMan/CesiumMan.gltf");
-  checkClip("gltf/CesiumMan/CesiumMan.gltf", 0.25);
+  checkClip("gltf/CesiumMan/CesiumMan.gltf");
 }
 
 } // namespace
