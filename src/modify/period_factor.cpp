@@ -6,7 +6,7 @@
 namespace emotionize {
 namespace {
 
-constexpr double kTolerance = 1e-4; // relative to the target
+constexpr double kTolerance = 1e-3; // relative to the target
 constexpr int kSweeps = 3;
 constexpr int kSecantSteps = 8;
 
@@ -52,11 +52,14 @@ std::vector<double> solvePeriodFactors(const std::vector<PivotBlend>& blend, int
       perFrame[k] = blended(blend[k], g);
     }
   };
-  for (int sweep = 0; sweep < kSweeps; ++sweep) {
+  bool changed = true;
+  for (int sweep = 0; sweep < kSweeps && changed; ++sweep) {
+    changed = false;
     for (int p = 0; p < periodCount; ++p) {
       const double goal = target[p];
       const double tolerance = kTolerance * std::abs(goal);
-      double g0 = g[p];
+      const double start = g[p];
+      double g0 = start;
       double a0 = measure(p, perFrame);
       double bestG = g0;
       double bestError = std::abs(a0 - goal);
@@ -76,6 +79,7 @@ std::vector<double> solvePeriodFactors(const std::vector<PivotBlend>& blend, int
         a0 = a1;
         g1 = next;
       }
+      changed = changed || bestG != start;
       set(p, bestG);
     }
   }

@@ -27,8 +27,9 @@ using PeriodMeasure = std::function<double(int period, const std::vector<double>
                                                const std::vector<double>& periodFactor);
 
 // Per-period factors in [0, 2 · factor], starting from `factor`, such that measure(p) meets
-// target[p] (within 1e-4 relative, or as near as the range allows): a few Gauss-Seidel sweeps
-// of a secant search per period, since a period's factor also reaches its neighbours' fades.
+// target[p] (within 0.1%, or as near as the range allows): up to 3 Gauss-Seidel sweeps of a
+// secant search per period, since a period's factor also reaches its neighbours' fades; they
+// stop once a sweep changes nothing.
 // A period whose target measure already holds at `factor` keeps it exactly.
 [[nodiscard]] std::vector<double> solvePeriodFactors(const std::vector<PivotBlend>& blend,
                                                      int periodCount, double factor,

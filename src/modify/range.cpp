@@ -9,6 +9,34 @@
 namespace emotionize {
 namespace {
 
+// The rotation from `pivot` to `q`, shortest arc, as axis and angle (0: q is the pivot).
+struct Deviation {
+  glm::vec3 axis{0.0F};
+  double angle = 0.0;
+};
+
+Deviation deviationFrom(const glm::quat& q, const glm::quat& pivot) {
+  const glm::quat delta = alignHemisphere(glm::inverse(pivot) * q, glm::quat(1, 0, 0, 0));
+  const glm::vec3 v(delta.x, delta.y, delta.z);
+  const float sine = glm::length(v);
+  if (sine < 1e-9F) {
+    return {};
+  }
+  return {v / sine, 2.0 * std::atan2(static_cast<double>(sine), static_cast<double>(delta.w))};
+}
+
+// pivot · (the deviation with its angle times factor), in q's hemisphere.
+glm::quat scaleDeviation(const glm::quat& q, const glm::quat& pivot, const Deviation& deviation,
+                         double factor) {
+  if (deviation.angle == 0.0) {
+    return alignHemisphere(pivot, q);
+  }
+  const double half = 0.5 * deviation.angle * factor;
+  const glm::quat scaled(static_cast<float>(std::cos(half)),
+                         deviation.axis * static_cast<float>(std::sin(half)));
+  return alignHemisphere(glm::normalize(pivot * scaled), q);
+}
+
 glm::quat pivotAt(const std::vector<glm::quat>& means, const PivotBlend& blend) {
   if (blend.period_a == blend.period_b || blend.weight == 0.0F) {
     return means[blend.period_a];
@@ -37,16 +65,20 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
     swing.push_back(rotationAmplitudeDeg(track));
   }
   const std::vector<PivotBlend> blend = periodPivotBlend(periods, frameCount, loop, swing);
+  // The pivot does not depend on the factors the solver tries: each frame's deviation from it
+  // is taken once.
   std::vector<glm::quat> pivot(static_cast<size_t>(frameCount));
+  std::vector<Deviation> deviation(static_cast<size_t>(frameCount));
   for (int k = 0; k < frameCount; ++k) {
     pivot[k] = pivotAt(means, blend[k]);
+    deviation[k] = deviationFrom(input[k], pivot[k]);
   }
   std::vector<glm::quat> scaled;
-  // Period p's frames scaled about `pivotOf(k)` by `factorOf(k)`, measured.
-  const auto measure = [&](const Period& period, auto pivotOf, auto factorOf) {
+  // Period p's frames scaled by `scale(k)`, measured.
+  const auto measure = [&](const Period& period, auto scale) {
     scaled.clear();
     for (int k = period.start_frame; k <= period.end_frame; ++k) {
-      const glm::quat q = scaleRotationAbout(input[k], pivotOf(k), factorOf(k));
+      const glm::quat q = scale(k);
       scaled.push_back(scaled.empty() ? q : alignHemisphere(q, scaled.back()));
     }
     return rotationAmplitudeDeg(scaled);
@@ -54,18 +86,19 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
   std::vector<double> target;
   target.reserve(periods.size());
   for (size_t p = 0; p < periods.size(); ++p) {
-    target.push_back(measure(
-        periods[p], [&](int) { return means[p]; }, [&](int) { return factor; }));
+    target.push_back(
+        measure(periods[p], [&](int k) { return scaleRotationAbout(input[k], means[p], factor); }));
   }
-  const std::vector<double> g = solvePeriodFactors(
-      blend, static_cast<int>(periods.size()), factor, target,
-      [&](int p, const std::vector<double>& perFrame) {
-        return measure(
-            periods[p], [&](int k) { return pivot[k]; }, [&](int k) { return perFrame[k]; });
-      });
+  const std::vector<double> g =
+      solvePeriodFactors(blend, static_cast<int>(periods.size()), factor, target,
+                         [&](int p, const std::vector<double>& perFrame) {
+                           return measure(periods[p], [&](int k) {
+                             return scaleDeviation(input[k], pivot[k], deviation[k], perFrame[k]);
+                           });
+                         });
   const std::vector<double> perFrame = frameFactors(blend, g);
   for (int k = 0; k < frameCount; ++k) {
-    clip.local(k, joint).rotation = scaleRotationAbout(input[k], pivot[k], perFrame[k]);
+    clip.local(k, joint).rotation = scaleDeviation(input[k], pivot[k], deviation[k], perFrame[k]);
   }
 }
 
@@ -125,18 +158,7 @@ void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Pe
 } // namespace
 
 glm::quat scaleRotationAbout(const glm::quat& q, const glm::quat& pivot, double factor) {
-  const glm::quat delta = alignHemisphere(glm::inverse(pivot) * q, glm::quat(1, 0, 0, 0));
-  const glm::vec3 v(delta.x, delta.y, delta.z);
-  const float sine = glm::length(v);
-  if (sine < 1e-9F) {
-    return alignHemisphere(pivot, q);
-  }
-  const double angle = 2.0 * std::atan2(static_cast<double>(sine), static_cast<double>(delta.w));
-  const double half = 0.5 * angle * factor;
-  const glm::vec3 axis = v / sine;
-  const glm::quat scaled(static_cast<float>(std::cos(half)),
-                         axis * static_cast<float>(std::sin(half)));
-  return alignHemisphere(glm::normalize(pivot * scaled), q);
+  return scaleDeviation(q, pivot, deviationFrom(q, pivot), factor);
 }
 
 void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& segmentation,
