@@ -1,6 +1,8 @@
 #include "modify/range.hpp"
 
 #include <cmath>
+#include <span>
+#include <vector>
 
 #include "emotion/amplitude.hpp"
 #include "modify/period_factor.hpp"
@@ -46,7 +48,8 @@ glm::quat pivotAt(const std::vector<glm::quat>& means, const PivotBlend& blend) 
                                    blend.weight));
 }
 
-// Every period's target: its measured amplitude when scaled about its own mean throughout.
+// Scales `joint` by `factor`, each period's factor solved so that its measured amplitude is the
+// one scaling it about its own mean throughout would give.
 void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool loop,
                 double factor) {
   const int frameCount = clip.frameCount();
@@ -83,7 +86,7 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
     }
     return rotationAmplitudeDeg(scaled);
   };
-  std::vector<double> target;
+  std::vector<double> target; // each period scaled about its own mean, measured
   target.reserve(periods.size());
   for (size_t p = 0; p < periods.size(); ++p) {
     target.push_back(
