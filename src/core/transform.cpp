@@ -40,11 +40,12 @@ Transform transformFromMatrix(const glm::mat4& m) {
 }
 
 float angleBetween(const glm::quat& a, const glm::quat& b) {
-  // From the relative rotation's vector and scalar parts rather than acos(|dot|): near 0 the
-  // dot rounds to a float step below 1, and acos of that is already 0.04 degrees.
-  const glm::quat relative = glm::conjugate(a) * b;
-  const float sine = glm::length(glm::vec3(relative.x, relative.y, relative.z));
-  return 2.0F * std::atan2(sine, std::abs(relative.w));
+  // From the chord between the quaternions (b taken into a's hemisphere) rather than
+  // acos(|dot|): near 0 the dot rounds to a float step below 1, and acos of that is already
+  // 0.04 degrees. The chord is at most sqrt(2) there, so asin stays well-conditioned.
+  const glm::quat c = alignHemisphere(b, a);
+  const glm::vec4 chord(a.x - c.x, a.y - c.y, a.z - c.z, a.w - c.w);
+  return 4.0F * std::asin(std::min(1.0F, 0.5F * glm::length(chord)));
 }
 
 } // namespace emotionize

@@ -1,11 +1,48 @@
 #include "modify/range.hpp"
 
 #include <cmath>
+#include <span>
+#include <vector>
 
+#include "emotion/amplitude.hpp"
+#include "modify/period_factor.hpp"
 #include "modify/period_pivot.hpp"
 
 namespace emotionize {
 namespace {
+
+// The rotation from `pivot` to `q`, shortest arc, as axis and angle (0: q is the pivot).
+struct Deviation {
+  glm::vec3 axis{0.0F};
+  double angle = 0.0;
+};
+
+Deviation deviationFrom(const glm::quat& q, const glm::quat& pivot) {
+  const glm::quat delta = alignHemisphere(glm::inverse(pivot) * q, glm::quat(1, 0, 0, 0));
+  const glm::vec3 v(delta.x, delta.y, delta.z);
+  const float sine = glm::length(v);
+  if (sine < 1e-9F) {
+    return {};
+  }
+  return {v / sine, 2.0 * std::atan2(static_cast<double>(sine), static_cast<double>(delta.w))};
+}
+
+// The deviation as a rotation vector (axis times angle, radians).
+glm::dvec3 rotationVector(const Deviation& deviation) {
+  return glm::dvec3(deviation.axis) * deviation.angle;
+}
+
+// pivot · (the deviation with its angle times factor), in q's hemisphere.
+glm::quat scaleDeviation(const glm::quat& q, const glm::quat& pivot, const Deviation& deviation,
+                         double factor) {
+  if (deviation.angle == 0.0) {
+    return alignHemisphere(pivot, q);
+  }
+  const double half = 0.5 * deviation.angle * factor;
+  const glm::quat scaled(static_cast<float>(std::cos(half)),
+                         deviation.axis * static_cast<float>(std::sin(half)));
+  return alignHemisphere(glm::normalize(pivot * scaled), q);
+}
 
 glm::quat pivotAt(const std::vector<glm::quat>& means, const PivotBlend& blend) {
   if (blend.period_a == blend.period_b || blend.weight == 0.0F) {
@@ -16,21 +53,77 @@ glm::quat pivotAt(const std::vector<glm::quat>& means, const PivotBlend& blend) 
                                    blend.weight));
 }
 
-void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods,
-                const std::vector<PivotBlend>& blend, double factor) {
-  std::vector<glm::quat> means;
-  means.reserve(periods.size());
-  std::vector<glm::quat> samples;
-  for (const Period& period : periods) {
-    samples.clear();
-    for (int k = period.start_frame; k <= period.end_frame; ++k) {
-      samples.push_back(clip.local(k, joint).rotation);
-    }
-    means.push_back(meanRotation(samples));
+// Scales `joint` by `factor`, each period's factor solved so that its measured amplitude is the
+// one scaling it about its own mean throughout would give.
+void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool loop,
+                double factor) {
+  const int frameCount = clip.frameCount();
+  std::vector<glm::quat> input(static_cast<size_t>(frameCount));
+  for (int k = 0; k < frameCount; ++k) {
+    input[k] = clip.local(k, joint).rotation;
   }
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    glm::quat& rotation = clip.local(k, joint).rotation;
-    rotation = scaleRotationAbout(rotation, pivotAt(means, blend[k]), factor);
+  // The solver measures in the tangent space at each period's mean, where frame k of the
+  // output is the rotation vector offset(k) + g(k) · deviation(k): a first-order picture of
+  // the exact measure at a tenth of its cost per trial. It serves for the target and the
+  // swing that places the fades as well, so what the factors match is the measure's ratio.
+  std::vector<glm::quat> means;
+  std::vector<std::vector<Deviation>> fromMean(periods.size());
+  std::vector<double> swing;
+  std::vector<glm::dvec3> points;
+  for (size_t p = 0; p < periods.size(); ++p) {
+    const Period& period = periods[p];
+    const auto track = std::span<const glm::quat>(input).subspan(
+        period.start_frame, period.end_frame - period.start_frame + 1);
+    means.push_back(pathWeightedMean(track).mean);
+    points.clear();
+    for (const glm::quat& q : track) {
+      fromMean[p].push_back(deviationFrom(q, means[p]));
+      points.push_back(rotationVector(fromMean[p].back()));
+    }
+    swing.push_back(pointAmplitude(points));
+  }
+  std::vector<double> target; // each period scaled about its own mean
+  for (const double s : swing) {
+    target.push_back(factor * s);
+  }
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, frameCount, loop, swing);
+  // The pivot does not depend on the factors the solver tries: each frame's deviation from it
+  // is taken once (where it is a period's mean, the deviation is known already).
+  const auto onMean = [&](int k) {
+    return blend[k].period_a == blend[k].period_b || blend[k].weight == 0.0F;
+  };
+  std::vector<glm::quat> pivot(static_cast<size_t>(frameCount));
+  std::vector<Deviation> deviation(static_cast<size_t>(frameCount));
+  for (int k = 0; k < frameCount; ++k) {
+    pivot[k] = pivotAt(means, blend[k]);
+    const int a = blend[k].period_a;
+    deviation[k] = onMean(k) ? fromMean[a][static_cast<size_t>(k - periods[a].start_frame)]
+                             : deviationFrom(input[k], pivot[k]);
+  }
+  std::vector<std::vector<glm::dvec3>> offset(periods.size());
+  std::vector<std::vector<glm::dvec3>> along(periods.size());
+  for (size_t p = 0; p < periods.size(); ++p) {
+    for (int k = periods[p].start_frame; k <= periods[p].end_frame; ++k) {
+      const bool own = onMean(k) && blend[k].period_a == static_cast<int>(p);
+      offset[p].push_back(own ? glm::dvec3(0.0)
+                              : rotationVector(deviationFrom(pivot[k], means[p])));
+      along[p].push_back(rotationVector(deviation[k]));
+    }
+  }
+  const std::vector<double> g =
+      solvePeriodFactors(blend, static_cast<int>(periods.size()), factor, target,
+                         [&](int p, const std::vector<double>& perFrame) {
+                           points.clear();
+                           const int first = periods[p].start_frame;
+                           for (int k = first; k <= periods[p].end_frame; ++k) {
+                             const size_t i = static_cast<size_t>(k - first);
+                             points.push_back(offset[p][i] + perFrame[k] * along[p][i]);
+                           }
+                           return pointAmplitude(points);
+                         });
+  const std::vector<double> perFrame = frameFactors(blend, g);
+  for (int k = 0; k < frameCount; ++k) {
+    clip.local(k, joint).rotation = scaleDeviation(input[k], pivot[k], deviation[k], perFrame[k]);
   }
 }
 
@@ -44,25 +137,43 @@ Transform parentModel(const Clip& clip, int frame, int joint) {
 }
 
 void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Period>& periods,
-                 const std::vector<PivotBlend>& blend, double factor) {
+                 bool loop, double factor) {
   std::vector<Transform> parents(static_cast<size_t>(clip.frameCount()));
   std::vector<double> height(static_cast<size_t>(clip.frameCount()));
   for (int k = 0; k < clip.frameCount(); ++k) {
     parents[k] = parentModel(clip, k, hips);
     height[k] = glm::dot(parents[k].apply(clip.local(k, hips).translation), up);
   }
+  // Scaling a period about its own mean scales its measured amplitude by exactly `factor`.
   std::vector<double> means;
+  std::vector<double> swing;
+  std::vector<double> target;
   for (const Period& period : periods) {
-    double sum = 0.0;
-    for (int k = period.start_frame; k <= period.end_frame; ++k) {
-      sum += height[k];
-    }
-    means.push_back(sum / (period.end_frame - period.start_frame + 1));
+    const auto track = std::span<const double>(height).subspan(
+        period.start_frame, period.end_frame - period.start_frame + 1);
+    means.push_back(pathWeightedMean(track).mean);
+    swing.push_back(scalarAmplitude(track));
+    target.push_back(factor * swing.back());
   }
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, clip.frameCount(), loop, swing);
+  std::vector<double> pivot(height.size());
   for (int k = 0; k < clip.frameCount(); ++k) {
     const PivotBlend& b = blend[k];
-    const double pivot = means[b.period_a] + b.weight * (means[b.period_b] - means[b.period_a]);
-    const auto change = static_cast<float>((factor - 1.0) * (height[k] - pivot));
+    pivot[k] = means[b.period_a] + b.weight * (means[b.period_b] - means[b.period_a]);
+  }
+  std::vector<double> scaled;
+  const std::vector<double> g =
+      solvePeriodFactors(blend, static_cast<int>(periods.size()), factor, target,
+                         [&](int p, const std::vector<double>& perFrame) {
+                           scaled.clear();
+                           for (int k = periods[p].start_frame; k <= periods[p].end_frame; ++k) {
+                             scaled.push_back(pivot[k] + perFrame[k] * (height[k] - pivot[k]));
+                           }
+                           return scalarAmplitude(scaled);
+                         });
+  const std::vector<double> perFrame = frameFactors(blend, g);
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const auto change = static_cast<float>((perFrame[k] - 1.0) * (height[k] - pivot[k]));
     // The model-space shift along up, expressed in the parent's space.
     const glm::vec3 local = glm::inverse(parents[k].rotation) * (change * up) / parents[k].scale;
     clip.local(k, hips).translation += local;
@@ -71,36 +182,8 @@ void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Pe
 
 } // namespace
 
-glm::quat meanRotation(const std::vector<glm::quat>& rotations) {
-  if (rotations.empty()) {
-    return {1.0F, 0.0F, 0.0F, 0.0F};
-  }
-  glm::vec4 sum(0.0F);
-  for (const glm::quat& q : rotations) {
-    const glm::quat aligned = alignHemisphere(q, rotations.front());
-    sum += glm::vec4(aligned.x, aligned.y, aligned.z, aligned.w);
-  }
-  const float length = glm::length(sum);
-  if (length < 1e-12F) {
-    return rotations.front();
-  }
-  sum /= length;
-  return {sum.w, sum.x, sum.y, sum.z};
-}
-
 glm::quat scaleRotationAbout(const glm::quat& q, const glm::quat& pivot, double factor) {
-  const glm::quat delta = alignHemisphere(glm::inverse(pivot) * q, glm::quat(1, 0, 0, 0));
-  const glm::vec3 v(delta.x, delta.y, delta.z);
-  const float sine = glm::length(v);
-  if (sine < 1e-9F) {
-    return alignHemisphere(pivot, q);
-  }
-  const double angle = 2.0 * std::atan2(static_cast<double>(sine), static_cast<double>(delta.w));
-  const double half = 0.5 * angle * factor;
-  const glm::vec3 axis = v / sine;
-  const glm::quat scaled(static_cast<float>(std::cos(half)),
-                         axis * static_cast<float>(std::sin(half)));
-  return alignHemisphere(glm::normalize(pivot * scaled), q);
+  return scaleDeviation(q, pivot, deviationFrom(q, pivot), factor);
 }
 
 void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& segmentation,
@@ -108,14 +191,13 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
   if (clip.frameCount() == 0 || segmentation.periods.empty()) {
     return;
   }
-  const std::vector<PivotBlend> blend =
-      periodPivotBlend(segmentation.periods, clip.frameCount(), isLoop(clip));
+  const bool loop = isLoop(clip);
   std::vector<int> scaled;
   for (const RoleInfo& info : roleTable()) {
     const int joint = mapping.joint(info.role);
     const double factor = settings.scaleFor(info.role);
     if (joint >= 0 && joint < clip.jointCount() && factor != 1.0) {
-      scaleJoint(clip, joint, segmentation.periods, blend, factor);
+      scaleJoint(clip, joint, segmentation.periods, loop, factor);
       scaled.push_back(joint);
     }
   }
@@ -123,7 +205,7 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
   if (hips >= 0 && hips < clip.jointCount() && settings.bounce_scale != 1.0) {
     // Height is along the clip's +Y (the Clip convention), not the character's up, which leans
     // with the body and would mix forward travel into the bounce.
-    scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, blend,
+    scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, loop,
                 settings.bounce_scale);
   }
   // Only the scaled joints' rotations changed; the others' tracks are continuous already.
