@@ -19,10 +19,7 @@ void tuneAllocatorForClips() {
   // freed memory stays there for the next stage instead of going back to the kernel.
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
-  // One heap for every thread (worker threads would otherwise get arenas of their own, which
-  // the huge-page advice below does not cover).
-  mallopt(M_ARENA_MAX, 1);
-  // Grow the heap once by a generous pad now and ask for transparent huge pages on it: one
+  // Grow the main heap once by a generous pad now and ask for transparent huge pages on it: one
   // page fault per 2 MiB instead of per 4 KiB. Untouched address space costs nothing.
   constexpr int kPadBytes = 256 * 1024 * 1024;
   mallopt(M_TOP_PAD, kPadBytes);
