@@ -39,9 +39,10 @@ include(cmake/modules.cmake)
 # One static library per src/ folder, in data-flow order; each links the ones it builds on.
 emotionize_module(core)
 target_link_libraries(emotionize_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
-target_compile_definitions(emotionize_core PUBLIC
-  EMOTIONIZE_VERSION="${PROJECT_VERSION}"
-  EMOTIONIZE_SHIPPED_EMOTIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/emotions")
+# build_config.hpp: the version and the source tree's emotions/ folder, for the files that
+# need them (not compile definitions on every file, which a new checkout path would rebuild).
+configure_file(cmake/build_config.hpp.in "${PROJECT_BINARY_DIR}/generated/build_config.hpp" @ONLY)
+target_include_directories(emotionize_core PUBLIC "${PROJECT_BINARY_DIR}/generated")
 emotionize_module(io core)
 target_link_libraries(emotionize_io PUBLIC TinyGLTF::TinyGLTF spdlog::spdlog)
 emotionize_module(mapping core)

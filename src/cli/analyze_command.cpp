@@ -12,6 +12,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "build_config.hpp"
+
 #include "analysis/pair_analysis.hpp"
 #include "analysis/profile_json.hpp"
 #include "cli/commands.hpp"
@@ -84,7 +86,7 @@ std::string provenance(const AnalyzeOptions& options, const std::vector<PathPair
     clips += (clips.empty() ? "" : ", ") + neutral.filename().string() + " -> " +
              emotional.filename().string();
   }
-  std::string text = "Calibrated by emotionize " + std::string(EMOTIONIZE_VERSION) +
+  std::string text = "Calibrated by emotionize " + std::string(build::kVersion) +
                      " analyze (median over " + std::to_string(pairs.size()) + " pairs): " + clips +
                      ".";
   if (!options.source_note.empty()) {

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "build_config.hpp"
+
 #include "cli/allocator_tuning.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
@@ -15,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{"emotionize: turns neutral character animation (BVH, glTF) into emotional "
                "variants (glTF) with a period/segmentation report.",
                "emotionize"};
-  app.set_version_flag("--version", std::string("emotionize ") + EMOTIONIZE_VERSION);
+  app.set_version_flag("--version", std::string("emotionize ") + build::kVersion);
   app.require_subcommand(0, 1);
 
   const CommandAction convert = addConvertCommand(app);

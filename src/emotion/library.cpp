@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "build_config.hpp"
+
 #include "emotion/closest_match.hpp"
 #include "emotion/profile_parser.hpp"
 
@@ -19,7 +21,7 @@ std::vector<fs::path> candidateDirs() {
   if (!error) {
     dirs.push_back(executable.parent_path() / ".." / "share" / "emotionize" / "emotions");
   }
-  dirs.emplace_back(EMOTIONIZE_SHIPPED_EMOTIONS_DIR);
+  dirs.emplace_back(build::kSourceEmotionsDir);
   return dirs;
 }
 

@@ -2,8 +2,8 @@
 // The shipped emotion profiles (emotions/*.json) and user profiles given by path.
 //
 // Lookup of a name ("sad"): <directory of the executable>/../share/emotionize/emotions/sad.json
-// (an installed tool), then EMOTIONIZE_SHIPPED_EMOTIONS_DIR (the source tree's emotions/, set
-// by CMake). Anything containing a '/' or ending in ".json" is a path to a profile file.
+// (an installed tool), then build::kSourceEmotionsDir (the source tree's emotions/, from the
+// generated build_config.hpp). Anything containing a '/' or ending in ".json" is a path to a profile file.
 
 #include <filesystem>
 #include <string>

@@ -8,6 +8,8 @@
 #include <streambuf>
 #include <string>
 
+#include "build_config.hpp"
+
 #include "core/pose.hpp"
 #include "io/atomic_file.hpp"
 #include "io/body_mesh.hpp"
@@ -405,7 +407,7 @@ size_t expectedFileSize(const tg::Model& model, bool binary) {
 
 Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer container) {
   model.asset.version = "2.0";
-  model.asset.generator = std::string("emotionize ") + EMOTIONIZE_VERSION;
+  model.asset.generator = std::string("emotionize ") + build::kVersion;
   tg::TinyGLTF gltf;
   // Images are never decoded: a null writer makes tinygltf keep each image's uri or bufferView.
   gltf.SetImageWriter(nullptr, nullptr);

@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_config.hpp"
+
 namespace emotionize::test {
 
 struct CliResult {

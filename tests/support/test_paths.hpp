@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_config.hpp"
+
 namespace emotionize::test {
 
 inline std::filesystem::path testData(const std::string& relative) {
