@@ -134,10 +134,6 @@ bool BvhLexer::integer(long long& value) {
   return true;
 }
 
-void BvhLexer::skipToken() {
-  pos_ = tokenEnd(pos_);
-}
-
 std::string BvhLexer::whereAt(const char* at) const {
   const long column = (at >= lineStart_ ? at - lineStart_ : 0) + 1;
   return displayName_ + ":" + std::to_string(line_) + ":" + std::to_string(column);

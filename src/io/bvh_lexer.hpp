@@ -30,8 +30,6 @@ public:
   void skipWhitespace();
   // Skips spaces, tabs and CR, stopping at LF: frame lines are one frame each.
   void skipLineSpace() { pos_ = lineSpaceEnd(pos_); }
-  // True when the cursor stands on LF (or at the end): the current line has no more tokens.
-  [[nodiscard]] bool atLineEnd() const { return pos_ == end_ || *pos_ == '\n'; }
 
   // The next token (after skipping whitespace); empty at the end of the text.
   std::string_view nextToken();
@@ -64,8 +62,6 @@ public:
   // Reads a non-negative integer token after skipping whitespace, into `value`; false when the
   // token is not one (the cursor then stands on the token's start).
   bool integer(long long& value);
-  // Moves past the token at the cursor without reading it.
-  void skipToken();
 
   // "name:line:column" of the cursor, or of `at` when it lies on the current line.
   [[nodiscard]] std::string where() const { return whereAt(pos_); }

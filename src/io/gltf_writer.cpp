@@ -427,15 +427,6 @@ Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer con
   return bytes;
 }
 
-bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-  std::error_code error;
-  if (std::filesystem::exists(a, error) && std::filesystem::exists(b, error)) {
-    return std::filesystem::equivalent(a, b, error);
-  }
-  return std::filesystem::absolute(a, error).lexically_normal() ==
-         std::filesystem::absolute(b, error).lexically_normal();
-}
-
 } // namespace
 
 Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
@@ -482,12 +473,7 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
 }
 
 Status writeGltf(const std::filesystem::path& out, const std::vector<Clip>& clips,
-                 const GltfSource* source, const GltfWriteOptions& options,
-                 const std::filesystem::path* protectedInput) {
-  if (protectedInput != nullptr && sameFile(out, *protectedInput)) {
-    return Error{out.string(), "refusing to write over the input file " + protectedInput->string() +
-                                   "; choose another output name or folder"};
-  }
+                 const GltfSource* source, const GltfWriteOptions& options) {
   Result<std::vector<unsigned char>> bytes = encodeGltf(clips, source, options);
   if (!bytes.ok()) {
     Error error = bytes.error();

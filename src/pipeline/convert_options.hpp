@@ -1,8 +1,9 @@
 #pragma once
 // What the main command was asked to do, as typed on the command line (filled by CLI11 in
-// cli/convert_command.cpp, or directly by tests). Nothing here is validated yet:
-// prepareConvert() (pipeline/convert_setup.hpp) checks every value before any work starts, so
-// a bad flag, emotion or mapping file is a usage error (exit 1), never a per-file failure.
+// cli/convert_command.cpp, or directly by tests). Nothing here is validated yet: runConvert
+// (pipeline/convert.hpp) checks every value into a ConvertPlan (pipeline/convert_plan.hpp)
+// before any work starts, so a bad flag, emotion or mapping file is a usage error (exit 1),
+// never a per-file failure.
 
 #include <optional>
 #include <string>

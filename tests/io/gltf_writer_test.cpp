@@ -521,22 +521,10 @@ std::string contents(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST_F(GltfWriteFile, RefusesToOverwriteTheInput) {
-  const fs::path input = folder_ / "walk.glb";
-  std::ofstream(input) << "original";
-  const Status status =
-      writeGltf(folder_ / "." / "walk.glb", {threeJointClip()}, nullptr, {}, &input);
-  ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.error().what.find("refusing to write over the input file"), std::string::npos);
-  EXPECT_EQ(contents(input), "original");
-}
-
 TEST_F(GltfWriteFile, WritesAndReplacesAtomicallyLeavingNoTemporaryFile) {
   const fs::path out = folder_ / "walk.gltf";
   std::ofstream(out) << "old";
-  const fs::path input = folder_ / "walk.bvh";
-  ASSERT_TRUE(
-      writeGltf(out, {threeJointClip()}, nullptr, {GltfContainer::gltf, true}, &input).ok());
+  ASSERT_TRUE(writeGltf(out, {threeJointClip()}, nullptr, {GltfContainer::gltf, true}).ok());
   EXPECT_EQ(contents(out).front(), '{');
   EXPECT_EQ(std::distance(fs::directory_iterator(folder_), fs::directory_iterator()), 1);
 }

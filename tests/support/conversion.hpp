@@ -41,8 +41,7 @@ inline Result<std::filesystem::path> writeMotion(const MotionFile& motion,
   const std::filesystem::path out =
       outFolder /
       (motion.path.stem().string() + (container == GltfContainer::glb ? ".glb" : ".gltf"));
-  const Status status =
-      writeGltf(out, motion.clips, motion.gltf.get(), {container, true}, &motion.path);
+  const Status status = writeGltf(out, motion.clips, motion.gltf.get(), {container, true});
   if (!status.ok()) {
     return status.error();
   }
