@@ -14,6 +14,7 @@
 #include "cli/logging.hpp"
 #include "io/atomic_file.hpp"
 #include "io/motion_reader.hpp"
+#include "mapping/character_file.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "mapping/mapping_json.hpp"
 
@@ -23,6 +24,7 @@ namespace {
 struct MapCommandOptions {
   std::filesystem::path input;
   std::filesystem::path map_file;
+  std::filesystem::path character_file;
   std::filesystem::path write_json;
   std::string clip;
 };
@@ -63,14 +65,11 @@ void printTable(const HumanoidMapping& mapping, const Skeleton& skeleton) {
 
 int runMap(const MapCommandOptions& options) {
   setupLogging(LogFormat::text, Verbosity::normal);
-  MappingOverrides overrides;
-  if (!options.map_file.empty()) {
-    Result<MappingOverrides> read = readMappingFile(options.map_file);
-    if (!read) {
-      spdlog::error("{}", read.error().message());
-      return kExitUsage;
-    }
-    overrides = std::move(*read);
+  const Result<CharacterFile> character =
+      readCharacterAndMap(options.character_file, options.map_file);
+  if (!character) {
+    spdlog::error("{}", character.error().message());
+    return kExitUsage;
   }
   Result<MotionFile> file = readMotionFile(options.input, {});
   if (!file) {
@@ -86,7 +85,7 @@ int runMap(const MapCommandOptions& options) {
                   options.clip, clipNames(*file));
     return kExitInputFailed;
   }
-  const Result<HumanoidMapping> mapping = mapHumanoid(*clip, overrides);
+  const Result<HumanoidMapping> mapping = mapHumanoid(*clip, character->mapping);
   if (!mapping) {
     spdlog::error("{}: {}", options.input.string(), mapping.error().message());
     return kExitInputFailed;
@@ -114,6 +113,8 @@ Subcommand addMapCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("map", "Show the humanoid joint mapping of INPUT");
   sub->add_option("input", options->input, "BVH, glTF or GLB file")->required();
   sub->add_option("--map", options->map_file, "joint mapping to apply (JSON, role -> joint name)");
+  sub->add_option("--character", options->character_file,
+                  "character file whose mapping to apply (--map wins over it)");
   sub->add_option("--write-json", options->write_json,
                   "write the mapping as JSON (role -> joint name, the format --map reads)");
   sub->add_option("--clip", options->clip, "the animation to map (default: the first)");

@@ -78,23 +78,11 @@ fs::path defaultReportPath(const fs::path& input) {
 }
 
 int runSegment(const SegmentCommandOptions& options) {
-  CharacterFile character;
-  if (!options.character_file.empty()) {
-    Result<CharacterFile> read = readCharacterFile(options.character_file);
-    if (!read) {
-      spdlog::error("{}", read.error().message());
-      return kExitUsage;
-    }
-    character = std::move(*read);
-  }
-  MappingOverrides overrides = character.mapping;
-  if (!options.map_file.empty()) {
-    Result<MappingOverrides> read = readMappingFile(options.map_file);
-    if (!read) {
-      spdlog::error("{}", read.error().message());
-      return kExitUsage;
-    }
-    overrides = std::move(*read); // --map wins over the character file's mapping
+  const Result<CharacterFile> character =
+      readCharacterAndMap(options.character_file, options.map_file);
+  if (!character) {
+    spdlog::error("{}", character.error().message());
+    return kExitUsage;
   }
   const fs::path report_path =
       options.report.empty() ? defaultReportPath(options.input) : options.report;
@@ -118,7 +106,7 @@ int runSegment(const SegmentCommandOptions& options) {
   }
   std::vector<Segmented> results;
   for (const Clip& clip : file->clips) {
-    Result<HumanoidMapping> mapping = mapHumanoid(clip, overrides);
+    Result<HumanoidMapping> mapping = mapHumanoid(clip, character->mapping);
     if (!mapping) {
       spdlog::error("{}: {}: {}", options.input.string(), clip.name, mapping.error().message());
       return kExitInputFailed;
@@ -127,7 +115,7 @@ int runSegment(const SegmentCommandOptions& options) {
       spdlog::warn("{}: {}: {}", options.input.string(), clip.name, warning);
     }
     Segmentation segmentation =
-        segmentClip(clip, *mapping, segmentOptionsFor(character, clip.name));
+        segmentClip(clip, *mapping, segmentOptionsFor(settingsFor(*character, clip.name)));
     results.push_back({&clip, std::move(mapping.value()), std::move(segmentation)});
   }
 

@@ -200,4 +200,46 @@ Result<CharacterFile> readCharacterFile(const std::filesystem::path& path) {
   return characterFileFromJson(*json, path.string());
 }
 
+Result<CharacterFile> readCharacterAndMap(const std::filesystem::path& characterFile,
+                                          const std::filesystem::path& mapFile) {
+  CharacterFile character;
+  if (!characterFile.empty()) {
+    Result<CharacterFile> read = readCharacterFile(characterFile);
+    if (!read) {
+      return read.error();
+    }
+    character = std::move(*read);
+  }
+  if (!mapFile.empty()) {
+    Result<MappingOverrides> mapping = readMappingFile(mapFile);
+    if (!mapping) {
+      return mapping.error();
+    }
+    character.mapping = std::move(*mapping);
+  }
+  return character;
+}
+
+AnimationSettings settingsFor(const CharacterFile& character, const std::string& animation) {
+  AnimationSettings merged;
+  // The animation's own entry comes second, so it wins over "*".
+  for (const std::string& key : {std::string("*"), animation}) {
+    const auto found = character.animations.find(key);
+    if (found == character.animations.end()) {
+      continue;
+    }
+    const AnimationSettings& entry = found->second;
+    if (entry.main_effector) {
+      merged.main_effector = entry.main_effector;
+    }
+    if (!entry.period_boundaries_s.empty()) {
+      merged.period_boundaries_s = entry.period_boundaries_s;
+    }
+    if (!entry.effector_targets.empty()) {
+      merged.effector_targets = entry.effector_targets;
+    }
+  }
+  return merged;
+}
+
 } // namespace emotionize

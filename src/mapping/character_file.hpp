@@ -14,7 +14,8 @@
 //   }
 // }
 // Roles are the VRM names of mapping/humanoid_role.hpp. Times are in the source clip's time
-// base, in seconds. "position" defaults to true, "orientation" to false.
+// base, in seconds. "position" defaults to true, "orientation" to false. An animation's settings
+// are merged field by field (settingsFor): its own entry's where it sets a field, else "*"'s.
 
 #include <filesystem>
 #include <map>
@@ -51,5 +52,15 @@ struct CharacterFile {
 // The same from parsed JSON; `where` names the source in errors.
 [[nodiscard]] Result<CharacterFile> characterFileFromJson(const nlohmann::json& json,
                                                           const std::string& where);
+
+// What a command's --character and --map flags give (either path may be empty): the character
+// file, with its mapping replaced by the --map file's when both are given (--map wins).
+[[nodiscard]] Result<CharacterFile> readCharacterAndMap(const std::filesystem::path& characterFile,
+                                                        const std::filesystem::path& mapFile);
+
+// The settings of the animation named `animation`: each field from its own entry when that
+// sets it (a main effector, boundaries or targets), else from the "*" entry's.
+[[nodiscard]] AnimationSettings settingsFor(const CharacterFile& character,
+                                            const std::string& animation);
 
 } // namespace emotionize

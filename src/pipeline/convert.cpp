@@ -9,7 +9,6 @@
 
 #include "emotion/library.hpp"
 #include "mapping/character_file.hpp"
-#include "mapping/mapping_json.hpp"
 #include "pipeline/batch.hpp"
 #include "pipeline/convert_plan.hpp"
 #include "pipeline/input_list.hpp"
@@ -109,30 +108,19 @@ Status checkScalars(const ConvertOptions& options, ConvertPlan& plan) {
   return checkNamePattern(options.name_pattern);
 }
 
-Status readCharacterAndMapping(const ConvertOptions& options, ConvertPlan& plan) {
-  if (!options.character_file.empty()) {
-    Result<CharacterFile> character = readCharacterFile(options.character_file);
-    if (!character) {
-      return character.error();
-    }
-    plan.mapping = character->mapping;
-    plan.animations = character->animations;
+Status readCharacter(const ConvertOptions& options, ConvertPlan& plan) {
+  Result<CharacterFile> character = readCharacterAndMap(options.character_file, options.map_file);
+  if (!character) {
+    return character.error();
   }
-  if (!options.map_file.empty()) {
-    Result<MappingOverrides> mapping = readMappingFile(options.map_file);
-    if (!mapping) {
-      return mapping.error();
-    }
-    plan.mapping = std::move(mapping.value()); // --map wins over the character file's mapping
-  }
+  plan.character = std::move(character.value());
   return {};
 }
 
 Result<ConvertPlan> planConvert(const ConvertOptions& options) {
   ConvertPlan plan;
-  for (Status step :
-       {checkScalars(options, plan), chooseDomains(options, plan.chain),
-        chooseEmotions(options, plan.emotions), readCharacterAndMapping(options, plan)}) {
+  for (Status step : {checkScalars(options, plan), chooseDomains(options, plan.chain),
+                      chooseEmotions(options, plan.emotions), readCharacter(options, plan)}) {
     if (!step) {
       return step.error();
     }

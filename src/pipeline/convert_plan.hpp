@@ -3,7 +3,6 @@
 // loaded, mapping and character files parsed, flags checked. Built once, before any work, by
 // runConvert (pipeline/convert.hpp); read-only while the workers run.
 
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +22,7 @@ struct EmotionChoice {
 
 struct ConvertPlan {
   ReadOptions read;
-  MappingOverrides mapping;                            // from --map, else the character file
-  std::map<std::string, AnimationSettings> animations; // character file: by name, "*" = all
+  CharacterFile character; // --character with --map's mapping (readCharacterAndMap)
   std::vector<EmotionChoice> emotions;
   ChainOptions chain;
   std::optional<GltfContainer> container; // unset = same as the input (BVH -> glb)

@@ -14,7 +14,7 @@
 #include "modify/constraints.hpp"
 #include "pipeline/interrupt.hpp"
 #include "pipeline/report.hpp"
-#include "segment/segmenter.hpp"
+#include "segment/segment_settings.hpp"
 
 namespace emotionize {
 namespace {
@@ -29,19 +29,11 @@ struct AnimationWork {
   // Measured once for every emotion; empty for a clip that fails validation, which
   // applyEmotion then reports.
   std::optional<ClipMeasurements> measured;
-  const AnimationSettings* settings = nullptr; // from the character file, may be null
+  AnimationSettings settings; // from the character file
 };
 
 FileOutcome inputFailed(std::string reason) {
   return {FileOutcome::Kind::input_failed, std::move(reason), {}};
-}
-
-const AnimationSettings* settingsFor(const std::string& clipName, const ConvertPlan& plan) {
-  auto it = plan.animations.find(clipName);
-  if (it == plan.animations.end()) {
-    it = plan.animations.find("*");
-  }
-  return it == plan.animations.end() ? nullptr : &it->second;
 }
 
 Status writeOutput(const fs::path& path, std::span<const unsigned char> bytes) {
@@ -54,7 +46,7 @@ Status writeOutput(const fs::path& path, std::span<const unsigned char> bytes) {
 
 Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
                                        const ConvertPlan& plan) {
-  Result<HumanoidMapping> mapping = mapHumanoid(clip, plan.mapping);
+  Result<HumanoidMapping> mapping = mapHumanoid(clip, plan.character.mapping);
   if (!mapping) {
     return mapping.error();
   }
@@ -63,13 +55,8 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
   }
   AnimationWork work;
   work.clip = &clip;
-  work.settings = settingsFor(clip.name, plan);
-  SegmentOptions segmentOptions;
-  if (work.settings != nullptr) {
-    segmentOptions.main_effector = work.settings->main_effector;
-    segmentOptions.boundaries_s = work.settings->period_boundaries_s;
-  }
-  work.segmentation = segmentClip(clip, *mapping, segmentOptions);
+  work.settings = settingsFor(plan.character, clip.name);
+  work.segmentation = segmentClip(clip, *mapping, segmentOptionsFor(work.settings));
   if (!clip.validate()) {
     work.measured = measureClip(clip, *mapping, work.segmentation);
   }
@@ -100,12 +87,10 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
       section[key] = value;
     }
     if (plan.constraints) {
-      static const std::vector<EffectorTarget> kNoTargets;
-      const auto& targets =
-          work[a].settings != nullptr ? work[a].settings->effector_targets : kNoTargets;
-      section["constraints"] = applyConstraints(result->clip, *work[a].clip, result->warp,
-                                                work[a].mapping, work[a].segmentation, targets)
-                                   .report;
+      section["constraints"] =
+          applyConstraints(result->clip, *work[a].clip, result->warp, work[a].mapping,
+                           work[a].segmentation, work[a].settings.effector_targets)
+              .report;
     }
     sections[a].emotions[emotion.name] = std::move(section);
     clips.push_back(std::move(result->clip));

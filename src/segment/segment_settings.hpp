@@ -1,15 +1,12 @@
 #pragma once
-// The segmentation overrides a character file gives one animation: its own entry's settings
-// where it has them, else those of the "*" entry (mapping/character_file.hpp), field by field.
-
-#include <string>
+// The segmentation overrides a character file gives one animation (its merged settings,
+// mapping/character_file.hpp settingsFor): main end effector and period boundaries.
 
 #include "mapping/character_file.hpp"
 #include "segment/segmenter.hpp"
 
 namespace emotionize {
 
-[[nodiscard]] SegmentOptions segmentOptionsFor(const CharacterFile& character,
-                                               const std::string& animation);
+[[nodiscard]] SegmentOptions segmentOptionsFor(const AnimationSettings& settings);
 
 } // namespace emotionize

@@ -1,3 +1,6 @@
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "mapping/character_file.hpp"
@@ -39,6 +42,57 @@ TEST(CharacterFile, EmptyObjectIsValid) {
   ASSERT_TRUE(file.ok());
   EXPECT_TRUE(file->mapping.joints.empty());
   EXPECT_TRUE(file->animations.empty());
+}
+
+TEST(CharacterFile, SettingsMergeStarAndOwnEntryFieldByField) {
+  const Result<CharacterFile> file = parse(R"({"animations": {
+      "*": {"main_effector": "head", "period_boundaries_s": [0.2],
+            "effector_targets": [{"effector": "leftHand", "source_time_s": 0.4}]},
+      "walk": {"period_boundaries_s": [0.5, 1.0]},
+      "wave": {"main_effector": "rightHand",
+               "effector_targets": [{"effector": "rightHand", "source_time_s": 0.7}]}}})");
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  const AnimationSettings walk = settingsFor(*file, "walk");
+  EXPECT_EQ(walk.main_effector, Role::head) << "from \"*\": walk does not set it";
+  EXPECT_EQ(walk.period_boundaries_s, (std::vector<double>{0.5, 1.0})) << "walk's own";
+  ASSERT_EQ(walk.effector_targets.size(), 1U);
+  EXPECT_EQ(walk.effector_targets[0].effector, Role::leftHand) << "from \"*\"";
+  const AnimationSettings wave = settingsFor(*file, "wave");
+  EXPECT_EQ(wave.main_effector, Role::rightHand);
+  EXPECT_EQ(wave.period_boundaries_s, (std::vector<double>{0.2}));
+  ASSERT_EQ(wave.effector_targets.size(), 1U);
+  EXPECT_EQ(wave.effector_targets[0].effector, Role::rightHand);
+  const AnimationSettings other = settingsFor(*file, "run");
+  EXPECT_EQ(other.main_effector, Role::head);
+  EXPECT_EQ(other.period_boundaries_s, (std::vector<double>{0.2}));
+  const AnimationSettings none = settingsFor(CharacterFile{}, "walk");
+  EXPECT_FALSE(none.main_effector.has_value());
+  EXPECT_TRUE(none.period_boundaries_s.empty());
+  EXPECT_TRUE(none.effector_targets.empty());
+}
+
+TEST(CharacterFile, MapFileWinsOverTheCharacterFilesMapping) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "emotionize-character-and-map";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "actor.json")
+      << R"({"mapping": {"hips": "pelvis"}, "animations": {"*": {"main_effector": "head"}}})";
+  std::ofstream(folder / "rig.json") << R"({"hips": "root"})";
+  const Result<CharacterFile> both =
+      readCharacterAndMap(folder / "actor.json", folder / "rig.json");
+  ASSERT_TRUE(both.ok()) << both.error().message();
+  EXPECT_EQ(both->mapping.joints.at(Role::hips), "root");
+  EXPECT_EQ(both->animations.at("*").main_effector, Role::head) << "the settings stay";
+  const Result<CharacterFile> character = readCharacterAndMap(folder / "actor.json", {});
+  ASSERT_TRUE(character.ok()) << character.error().message();
+  EXPECT_EQ(character->mapping.joints.at(Role::hips), "pelvis");
+  const Result<CharacterFile> map = readCharacterAndMap({}, folder / "rig.json");
+  ASSERT_TRUE(map.ok()) << map.error().message();
+  EXPECT_EQ(map->mapping.joints.at(Role::hips), "root");
+  EXPECT_TRUE(map->animations.empty());
+  const Result<CharacterFile> missing = readCharacterAndMap(folder / "actor.json", folder / "no");
+  EXPECT_FALSE(missing.ok()) << "a bad --map fails even with a good character file";
+  std::filesystem::remove_all(folder);
 }
 
 struct BadCase {
