@@ -108,12 +108,11 @@ void correct(EmotionProfile& profile, const StyleChange& target, const StyleChan
 } // namespace
 
 Result<StyleChange> styleChangeOf(const Take& neutral, const EmotionProfile& profile) {
-  Result<EmotionResult> output =
-      applyEmotion(neutral.clip, neutral.mapping, neutral.segmentation, profile, ChainOptions{});
+  Result<EmotionResult> output = applyEmotion(neutral.prepared, profile, ChainOptions{});
   if (!output) {
     return output.error();
   }
-  return measureStyleChange(neutral, outputTake(neutral, std::move(output->clip), output->warp));
+  return measureStyleChange(neutral.measures, measureOutput(neutral, output->clip, output->warp));
 }
 
 Result<CalibrationResult> calibrateProfile(const Take& neutral, const StyleChange& target,

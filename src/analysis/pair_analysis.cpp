@@ -13,13 +13,13 @@ Result<PairAnalysis> analyzePairs(const std::vector<PathPair>& paths, const Emot
     if (!neutral) {
       return neutral.error();
     }
-    Result<Take> emotional = loadTake(emotionalPath, neutral->segmentation.main_effector);
+    Result<Take> emotional = loadTake(emotionalPath, neutral->measures.segmentation.main_effector);
     if (!emotional) {
       return emotional.error();
     }
     TakePair pair{
         neutralPath.stem().string(), std::move(neutral.value()), std::move(emotional.value()), {}};
-    pair.real = measureStyleChange(pair.neutral, pair.emotional);
+    pair.real = measureStyleChange(pair.neutral.measures, pair.emotional.measures);
     Result<CalibrationResult> fit = calibrateProfile(pair.neutral, pair.real, base);
     if (!fit) {
       return Error{neutralPath.string(), fit.error().message()};

@@ -13,7 +13,7 @@ double ratioOrOne(double before, double after) {
 }
 
 // Mean speed over the periods of one category (total path / total time), 0 when none.
-double categorySpeed(const Take& take, PeriodCategory category) {
+double categorySpeed(const TakeMeasures& take, PeriodCategory category) {
   double path = 0.0;
   int frames = 0;
   for (size_t i = 0; i < take.segmentation.periods.size(); ++i) {
@@ -28,7 +28,7 @@ double categorySpeed(const Take& take, PeriodCategory category) {
 }
 
 // Median over periods that move of peak speed / mean speed.
-double peakiness(const Take& take) {
+double peakiness(const TakeMeasures& take) {
   std::vector<double> values;
   for (size_t i = 0; i < take.segmentation.periods.size(); ++i) {
     const Period& p = take.segmentation.periods[i];
@@ -46,7 +46,7 @@ double peakiness(const Take& take) {
 
 } // namespace
 
-StyleChange measureStyleChange(const Take& neutral, const Take& emotional) {
+StyleChange measureStyleChange(const TakeMeasures& neutral, const TakeMeasures& emotional) {
   const ClipMeasurements& n = neutral.measured;
   const ClipMeasurements& e = emotional.measured;
   StyleChange change;

@@ -32,7 +32,8 @@ struct StyleChange {
   double spine_pitch_deg = 0.0;
 };
 
-[[nodiscard]] StyleChange measureStyleChange(const Take& neutral, const Take& emotional);
+[[nodiscard]] StyleChange measureStyleChange(const TakeMeasures& neutral,
+                                             const TakeMeasures& emotional);
 
 // One row per quantity, for tables and for comparing changes: the name, and whether the
 // quantity is a ratio (compared in log space) or an angle (compared as a difference).

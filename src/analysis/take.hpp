@@ -6,26 +6,33 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "core/clip.hpp"
 #include "core/result.hpp"
 #include "emotion/measure.hpp"
-#include "mapping/humanoid_mapping.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "modify/time_warp.hpp"
 #include "segment/segmentation.hpp"
 
 namespace emotionize {
 
-struct Take {
-  std::filesystem::path path; // empty for a clip made in memory (an emotionize output)
-  Clip clip;
-  HumanoidMapping mapping;
+// What the style comparison (analysis/style_change.hpp) reads of a take: its periods, its
+// measurements over them, and the main end effector's body-space speed per period (path /
+// duration) and peak speed (largest frame-to-frame speed), one entry per period, m/s.
+struct TakeMeasures {
   Segmentation segmentation;
   ClipMeasurements measured;
-  // The main end effector's body-space speed per period (path / duration) and its peak speed
-  // (largest frame-to-frame speed), one entry per period, m/s.
   std::vector<double> period_mean_speed;
   std::vector<double> period_peak_speed;
+};
+
+// A take read from a file: prepared for the modifier chain (emotion/prepared_clip.hpp) and
+// measured on its own periods.
+struct Take {
+  std::filesystem::path path;
+  PreparedClip prepared;
+  TakeMeasures measures;
 };
 
 // Reads the first clip of a BVH/glTF file, maps it automatically and segments it on
@@ -35,6 +42,7 @@ struct Take {
 
 // An emotionize output of `source` (same skeleton), measured on the source's periods carried
 // through the time warp, so both takes are measured over the same stretches of motion.
-[[nodiscard]] Take outputTake(const Take& source, Clip clip, const TimeWarp& warp);
+[[nodiscard]] TakeMeasures measureOutput(const Take& source, const Clip& output,
+                                         const TimeWarp& warp);
 
 } // namespace emotionize

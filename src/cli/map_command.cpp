@@ -9,12 +9,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include "cli/command_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
 #include "io/atomic_file.hpp"
-#include "io/motion_reader.hpp"
-#include "mapping/character_file.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "mapping/mapping_json.hpp"
 
@@ -65,19 +64,14 @@ void printTable(const HumanoidMapping& mapping, const Skeleton& skeleton) {
 
 int runMap(const MapCommandOptions& options) {
   setupLogging(LogFormat::text, Verbosity::normal);
-  const Result<CharacterFile> character =
-      readCharacterAndMap(options.character_file, options.map_file);
+  const std::optional<CharacterFile> character =
+      readCharacterLogged(options.character_file, options.map_file);
   if (!character) {
-    spdlog::error("{}", character.error().message());
     return kExitUsage;
   }
-  Result<MotionFile> file = readMotionFile(options.input, {});
+  const std::optional<MotionFile> file = readInputLogged(options.input, spdlog::level::debug);
   if (!file) {
-    spdlog::error("{}", file.error().message());
     return kExitInputFailed;
-  }
-  for (const std::string& note : file->notes) {
-    spdlog::debug("{}: {}", options.input.string(), note);
   }
   const Clip* clip = chooseClip(*file, options.clip);
   if (clip == nullptr) {

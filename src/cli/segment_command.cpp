@@ -10,13 +10,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include "cli/command_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "io/atomic_file.hpp"
-#include "io/motion_reader.hpp"
-#include "mapping/character_file.hpp"
-#include "mapping/joint_mapper.hpp"
 #include "mapping/mapping_json.hpp"
 #include "pipeline/report.hpp"
 #include "segment/segment_settings.hpp"
@@ -34,15 +33,9 @@ struct SegmentCommandOptions {
   fs::path character_file;
 };
 
-struct Segmented {
-  const Clip* clip;
-  HumanoidMapping mapping;
-  Segmentation segmentation;
-};
-
-void printTable(const Segmented& s) {
-  const Clip& clip = *s.clip;
-  const Segmentation& seg = s.segmentation;
+void printTable(const PreparedClip& s) {
+  const Clip& clip = s.clip();
+  const Segmentation& seg = s.segmentation();
   const int joint = seg.main_effector_joint;
   std::printf("animation '%s': %d frames at %g fps (%.3f s), main effector %s (%s)\n",
               clip.name.c_str(), clip.frameCount(), clip.fps, clip.duration(),
@@ -78,10 +71,9 @@ fs::path defaultReportPath(const fs::path& input) {
 }
 
 int runSegment(const SegmentCommandOptions& options) {
-  const Result<CharacterFile> character =
-      readCharacterAndMap(options.character_file, options.map_file);
+  const std::optional<CharacterFile> character =
+      readCharacterLogged(options.character_file, options.map_file);
   if (!character) {
-    spdlog::error("{}", character.error().message());
     return kExitUsage;
   }
   const fs::path report_path =
@@ -92,43 +84,40 @@ int runSegment(const SegmentCommandOptions& options) {
     return kExitUsage;
   }
 
-  Result<MotionFile> file = readMotionFile(options.input, {});
+  std::optional<MotionFile> file = readInputLogged(options.input, spdlog::level::info);
   if (!file) {
-    spdlog::error("{}", file.error().message());
     return kExitInputFailed;
-  }
-  for (const std::string& note : file->notes) {
-    spdlog::info("{}: {}", options.input.string(), note);
   }
   if (file->clips.empty()) {
     spdlog::error("{}: the file has no animation", options.input.string());
     return kExitInputFailed;
   }
-  std::vector<Segmented> results;
-  for (const Clip& clip : file->clips) {
-    Result<HumanoidMapping> mapping = mapHumanoid(clip, character->mapping);
-    if (!mapping) {
-      spdlog::error("{}: {}: {}", options.input.string(), clip.name, mapping.error().message());
+  std::vector<PreparedClip> results;
+  for (Clip& clip : file->clips) {
+    const std::string name = clip.name;
+    const SegmentOptions segmentOptions = segmentOptionsFor(settingsFor(*character, name));
+    Result<PreparedClip> prepared =
+        prepareClip(std::move(clip), character->mapping, segmentOptions);
+    if (!prepared) {
+      spdlog::error("{}: {}: {}", options.input.string(), name, prepared.error().message());
       return kExitInputFailed;
     }
-    for (const std::string& warning : mapping->warnings) {
-      spdlog::warn("{}: {}: {}", options.input.string(), clip.name, warning);
+    for (const std::string& warning : prepared->mapping().warnings) {
+      spdlog::warn("{}: {}: {}", options.input.string(), name, warning);
     }
-    Segmentation segmentation =
-        segmentClip(clip, *mapping, segmentOptionsFor(settingsFor(*character, clip.name)));
-    results.push_back({&clip, std::move(mapping.value()), std::move(segmentation)});
+    results.push_back(std::move(prepared.value()));
   }
 
   std::vector<ReportAnimation> animations;
-  for (const Segmented& s : results) {
+  for (const PreparedClip& s : results) {
     printTable(s);
-    animations.push_back({s.clip, &s.segmentation});
+    animations.push_back({&s.clip(), &s.segmentation(), {}});
   }
   // One mapping section per file: a file's animations share its skeleton, and the first
   // animation's mapping and character frame stand for them (docs/report.md).
+  const PreparedClip& first = results.front();
   const std::string text = formatReport(buildReport(
-      options.input, mappingToJson(results.front().mapping, results.front().clip->skeleton),
-      animations));
+      options.input, mappingToJson(first.mapping(), first.clip().skeleton), animations));
   const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
   if (const Status written = writeFileAtomically(report_path, {bytes, text.size()}); !written) {
     spdlog::error("{}", written.error().message());

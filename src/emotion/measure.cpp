@@ -1,6 +1,7 @@
 #include "emotion/measure.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "core/pose.hpp"
@@ -154,52 +155,17 @@ void measureMotion(const Clip& clip, const HumanoidMapping& mapping, const Segme
   }
 }
 
-double rounded(double value) {
-  return std::round(value * 1e4) / 1e4;
-}
-
-nlohmann::ordered_json ratio(double before, double after, const char* unit) {
-  nlohmann::ordered_json out;
-  out[std::string("before_") + unit] = rounded(before);
-  out[std::string("after_") + unit] = rounded(after);
-  out["ratio"] = before > 1e-9 ? nlohmann::ordered_json(rounded(after / before)) : nullptr;
-  return out;
-}
-
-nlohmann::ordered_json difference(double before, double after) {
-  return {
-      {"before", rounded(before)}, {"after", rounded(after)}, {"change", rounded(after - before)}};
-}
-
 } // namespace
 
 ClipMeasurements measureClip(const Clip& clip, const HumanoidMapping& mapping,
                              const Segmentation& segmentation) {
+  assert(periodsWithin(segmentation, clip.frameCount()));
   ClipMeasurements out;
   out.duration_s = clip.duration();
   measureRange(clip, mapping, segmentation, out);
   measurePosture(clip, mapping, segmentation, out);
   measureMotion(clip, mapping, segmentation, out);
   return out;
-}
-
-nlohmann::ordered_json compareMeasurements(const ClipMeasurements& before,
-                                           const ClipMeasurements& after) {
-  nlohmann::ordered_json tempo = ratio(before.duration_s, after.duration_s, "s");
-  tempo["effector_speed"] = ratio(before.effector_speed_mps, after.effector_speed_mps, "mps");
-  nlohmann::ordered_json range;
-  for (const RangeCategory c : {RangeCategory::A, RangeCategory::B, RangeCategory::C}) {
-    const auto i = static_cast<size_t>(c);
-    range[std::string(categoryName(c))] =
-        ratio(before.range_amplitude_deg[i], after.range_amplitude_deg[i], "deg");
-  }
-  range["bounce"] = ratio(before.bounce_amplitude_m, after.bounce_amplitude_m, "m");
-  nlohmann::ordered_json posture;
-  posture["head_pitch_deg"] = difference(before.head_pitch_deg, after.head_pitch_deg);
-  posture["head_roll_deg"] = difference(before.head_roll_deg, after.head_roll_deg);
-  posture["spine_pitch_deg"] = difference(before.spine_pitch_deg, after.spine_pitch_deg);
-  posture["spine_roll_deg"] = difference(before.spine_roll_deg, after.spine_roll_deg);
-  return {{"tempo", tempo}, {"range", range}, {"posture", posture}};
 }
 
 } // namespace emotionize

@@ -19,8 +19,6 @@
 
 #include <array>
 
-#include <nlohmann/json.hpp>
-
 #include "core/clip.hpp"
 #include "mapping/humanoid_mapping.hpp"
 #include "segment/segmentation.hpp"
@@ -38,13 +36,9 @@ struct ClipMeasurements {
   double spine_roll_deg = 0.0;
 };
 
-// `segmentation` must tile `clip`'s frames (as segmentClip's output does).
+// `segmentation`'s periods lie within `clip`'s frames, one after the other
+// (segment/segmentation.hpp periodsWithin: a tiling, or one carried through a time warp).
 [[nodiscard]] ClipMeasurements measureClip(const Clip& clip, const HumanoidMapping& mapping,
                                            const Segmentation& segmentation);
-
-// The report's "measured" object: before, after and their ratio (range, tempo) or difference
-// (posture angles). A ratio with a zero denominator is null.
-[[nodiscard]] nlohmann::ordered_json compareMeasurements(const ClipMeasurements& before,
-                                                         const ClipMeasurements& after);
 
 } // namespace emotionize

@@ -8,21 +8,20 @@
 // `domains` runs part of the chain (--only / --skip); a skipped speed still resamples when
 // output_fps differs from the input's.
 //
-// The report is measured from the clips (emotion/measure.hpp), not echoed from the profile:
-//   profile {name, file, source}, intensity, domains, fps and duration before/after,
-//   periods [{category, source_start_s, source_end_s, output_start_s, output_end_s,
-//             time_factor (source duration / output duration)}],
-//   measured {tempo, range, posture} (see compareMeasurements).
+// What the chain did is measured from the clips (emotion/measure.hpp), not echoed from the
+// profile, and returned as an EmotionSummary; pipeline/report_json.hpp writes it into the
+// report (docs/report.md).
 
+#include <optional>
 #include <set>
-
-#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "core/clip.hpp"
 #include "core/result.hpp"
 #include "emotion/measure.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "emotion/profile.hpp"
-#include "mapping/humanoid_mapping.hpp"
 #include "modify/time_warp.hpp"
 #include "segment/segmentation.hpp"
 
@@ -38,29 +37,42 @@ struct ChainOptions {
   double output_fps = 0.0; // 0 = the input's fps
 };
 
+// One period of the source and where the output shows it; times in seconds on each clip's own
+// axis (the output starts where the source does).
+struct PeriodTiming {
+  PeriodCategory category = PeriodCategory::hold;
+  double source_start_s = 0.0;
+  double source_end_s = 0.0;
+  double output_start_s = 0.0;
+  double output_end_s = 0.0;
+  std::optional<double> time_factor; // source duration / output duration; unset for 0 s output
+};
+
+// What one run of the chain did, for the report.
+struct EmotionSummary {
+  std::string profile_name;
+  std::string profile_file; // empty for a profile made in memory
+  std::string profile_source;
+  double intensity = 1.0;
+  std::vector<Domain> domains; // those that ran, in chain order (range, posture, speed)
+  double fps_before = 0.0;
+  double fps_after = 0.0;
+  double duration_before_s = 0.0;
+  double duration_after_s = 0.0;
+  std::vector<PeriodTiming> periods; // one per source period
+  ClipMeasurements measured_before;  // the input's (PreparedClip::measured)
+  ClipMeasurements measured_after;   // the output's, on the source's periods carried through
+};
+
 struct EmotionResult {
   Clip clip;
   TimeWarp warp; // output frame -> source frame
-  nlohmann::ordered_json report;
+  EmotionSummary summary;
 };
 
-// Errors: intensity or output_fps out of range, a segmentation that does not tile the clip,
-// an invalid input clip (where = the clip's name).
-[[nodiscard]] Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
-                                                 const Segmentation& segmentation,
-                                                 const EmotionProfile& profile,
-                                                 const ChainOptions& options);
-
-// The same with the input clip's measurements already taken (measureClip(clip, mapping,
-// segmentation), emotion/measure.hpp): the measured report compares against them, so a caller
-// running several emotions over one clip measures the clip once. Such a caller has also
-// validated the clip: here it must already pass Clip::validate(), which is not run again (it
-// reads every value, once per emotion), so an invalid clip is not reported. Other errors as
-// above.
-[[nodiscard]] Result<EmotionResult> applyEmotion(const Clip& clip, const HumanoidMapping& mapping,
-                                                 const Segmentation& segmentation,
-                                                 const EmotionProfile& profile,
-                                                 const ChainOptions& options,
-                                                 const ClipMeasurements& clipMeasurements);
+// Errors: intensity or output_fps out of range. The clip's validity and segmentation are
+// PreparedClip's guarantees (emotion/prepared_clip.hpp).
+[[nodiscard]] Result<EmotionResult>
+applyEmotion(const PreparedClip& input, const EmotionProfile& profile, const ChainOptions& options);
 
 } // namespace emotionize

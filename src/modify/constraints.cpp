@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -13,19 +14,6 @@
 
 namespace emotionize {
 namespace {
-
-double roundTo(double value, double step) {
-  return std::round(value / step) * step;
-}
-
-const char* sideName(Side side) {
-  switch (side) {
-  case Side::left: return "left";
-  case Side::right: return "right";
-  case Side::center: break;
-  }
-  return "center";
-}
 
 // Why the pass cannot use this warp, or nothing. An unusable warp of the right length for an
 // unwarped clip is replaced by the identity.
@@ -106,7 +94,7 @@ private:
 };
 
 struct ContactSummary {
-  nlohmann::ordered_json entry;
+  HeldContact held;
   std::array<double, 3> drift_m{}; // source, before, after
 };
 
@@ -157,16 +145,13 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
     }
   }
 
-  nlohmann::ordered_json& entry = summary.entry;
-  entry["side"] = sideName(leg.side);
-  entry["source_frames"] = {locked.contact.start_frame, locked.contact.end_frame};
-  entry["output_frames"] = {out.first, out.last};
-  entry["drift_cm"] = {{"source", roundTo(100.0 * drifts[0], 0.001)},
-                       {"before", roundTo(100.0 * drifts[1], 0.001)},
-                       {"after", roundTo(100.0 * drifts[2], 0.001)}};
-  entry["max_target_error_mm"] = roundTo(1000.0 * targetError, 0.001);
-  entry["max_correction_deg"] = roundTo(glm::degrees(correction), 0.001);
-  entry["pelvis_lowered_cm"] = roundTo(100.0 * pelvisDrop, 0.001);
+  HeldContact& contact = summary.held;
+  contact.output_first = out.first;
+  contact.output_last = out.last;
+  contact.drift = {100.0 * drifts[0], 100.0 * drifts[1], 100.0 * drifts[2]};
+  contact.max_target_error_mm = 1000.0 * targetError;
+  contact.max_correction_deg = glm::degrees(correction);
+  contact.pelvis_lowered_cm = 100.0 * pelvisDrop;
   return summary;
 }
 
@@ -176,8 +161,6 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
                                   const HumanoidMapping& mapping, const Segmentation& segmentation,
                                   const std::vector<EffectorTarget>& targets) {
   ConstraintResult result;
-  nlohmann::ordered_json& report = result.report;
-  report["enabled"] = true;
   TimeWarp usedWarp = warp;
   std::optional<std::string> problem;
   if (output.skeleton.names != source.skeleton.names ||
@@ -189,9 +172,10 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
     problem = checkWarp(output, source, usedWarp);
   }
   if (problem) {
-    report["skipped"] = *problem;
+    result.skipped = std::move(problem);
     return result;
   }
+  assert(!output.validate()); // hemisphere-continuous, as the holds need
 
   const int blendFrames =
       std::max(1, static_cast<int>(std::lround(kConstraintBlendSeconds * output.fps)));
@@ -213,19 +197,19 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
   if (!showsSourceUnchanged(output, source, usedWarp)) {
     lockFeet(output, source, warped, mapping, legs, locked, blendFrames);
   }
-  report["blend_frames"] = blendFrames;
-  report["effector_targets"] =
+  result.blend_frames = blendFrames;
+  result.effector_targets =
       holdEffectorTargets(output, source, usedWarp, warped, mapping, targets, blendFrames);
 
-  nlohmann::ordered_json contacts = nlohmann::ordered_json::array();
   std::array<double, 3> sums{};
-  size_t held = 0;
+  int held = 0;
   for (const LockedContact& contact : locked) {
+    ContactOutcome& outcome = result.contacts.emplace_back();
+    outcome.side = contact.contact.side;
+    outcome.source_first = contact.contact.start_frame;
+    outcome.source_last = contact.contact.end_frame;
     if (contact.leg < 0) {
-      contacts.push_back(nlohmann::ordered_json{
-          {"side", sideName(contact.contact.side)},
-          {"source_frames", {contact.contact.start_frame, contact.contact.end_frame}},
-          {"not_held", contact.not_held}});
+      outcome.not_held = contact.not_held;
       continue;
     }
     ++held;
@@ -234,20 +218,18 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
     for (size_t i = 0; i < sums.size(); ++i) {
       sums[i] += summary.drift_m[i];
     }
-    contacts.push_back(std::move(summary.entry));
+    outcome.side = legs[contact.leg].side;
+    outcome.held = summary.held;
   }
   const double count = std::max<double>(1.0, static_cast<double>(held));
-  report["contact_count"] = held;
-  report["mean_drift_cm"] = {{"source", roundTo(100.0 * sums[0] / count, 0.001)},
-                             {"before", roundTo(100.0 * sums[1] / count, 0.001)},
-                             {"after", roundTo(100.0 * sums[2] / count, 0.001)}};
+  result.contact_count = held;
+  result.mean_drift = {100.0 * sums[0] / count, 100.0 * sums[1] / count, 100.0 * sums[2] / count};
   const int hips = mapping.joint(Role::hips);
   if (hips >= 0 && hips < output.jointCount()) {
-    report["hips_path_m"] = {
-        {"source", roundTo(horizontalPath(source, hips, verticalAxis(mapping.frame.up)), 0.0001)},
-        {"output", roundTo(horizontalPath(output, hips, verticalAxis(mapping.frame.up)), 0.0001)}};
+    const glm::vec3 up = verticalAxis(mapping.frame.up);
+    result.hips_path =
+        HipsPathM{horizontalPath(source, hips, up), horizontalPath(output, hips, up)};
   }
-  report["contacts"] = std::move(contacts);
   return result;
 }
 

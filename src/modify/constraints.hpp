@@ -14,43 +14,77 @@
 // planted leg cannot reach) and the arm chains of effector targets on hands change: the spine,
 // neck, head and arms keep their local transforms otherwise.
 //
-// The report (JSON):
-//   enabled, blend_frames, effector_targets [modify/effector_targets.hpp],
-//   contact_count (contacts held), mean_drift_cm {source, before, after} over them,
-//   hips_path_m {source, output} (horizontal path length: the same ground, covered in the
-//   output's time),
-//   contacts [{side, source_frames [first, last], output_frames [first, last],
-//              drift_cm {source, before, after}, max_target_error_mm, max_correction_deg,
-//              pelvis_lowered_cm}] or, for a contact not held, {side, source_frames, not_held}.
-// drift_cm is the horizontal foot drift (modify/foot_drift.hpp) over the contact's output
-// frames: of the time-warped source, of the output before and after the pass.
-// max_target_error_mm is the largest distance of the foot from where the time-warped source has
-// it; max_correction_deg the largest change of a thigh or shin rotation, blend frames included.
-// A pass that cannot run says why under "skipped" and leaves `output` as is. An `output` that
-// is the source itself, frame for frame (the neutral profile), keeps its feet as they are:
-// they already are where the source has them.
+// What the pass did (ConstraintResult, written into the report by pipeline/report_json.hpp):
+// the contacts it held and, per contact, the horizontal foot drift (modify/foot_drift.hpp) over
+// the contact's output frames: of the time-warped source, of the output before and after the
+// pass; the largest distance of the foot from where the time-warped source has it; the largest
+// change of a thigh or shin rotation, blend frames included; how far the pelvis was lowered.
+// The hips' horizontal path length compares the ground covered (the same ground, in the
+// output's time). A pass that cannot run says why (`skipped`) and leaves `output` as is. An
+// `output` that is the source itself, frame for frame (the neutral profile), keeps its feet as
+// they are: they already are where the source has them.
 
+#include <optional>
+#include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/clip.hpp"
 #include "mapping/character_file.hpp"
 #include "mapping/humanoid_mapping.hpp"
+#include "modify/effector_targets.hpp"
 #include "modify/time_warp.hpp"
 #include "segment/segmentation.hpp"
 
 namespace emotionize {
 
+// Horizontal foot drift, centimetres: of the time-warped source, of the output before and
+// after the pass.
+struct DriftCm {
+  double source = 0.0;
+  double before = 0.0;
+  double after = 0.0;
+};
+
+struct HeldContact {
+  int output_first = 0; // output frames the contact was held over
+  int output_last = 0;
+  DriftCm drift;
+  double max_target_error_mm = 0.0;
+  double max_correction_deg = 0.0;
+  double pelvis_lowered_cm = 0.0;
+};
+
+// One foot contact of the source: held, or not held with the reason.
+struct ContactOutcome {
+  Side side = Side::left;
+  int source_first = 0; // source frames of the contact
+  int source_last = 0;
+  std::optional<std::string> not_held;
+  std::optional<HeldContact> held; // set exactly when `not_held` is not
+};
+
+struct HipsPathM {
+  double source = 0.0;
+  double output = 0.0;
+};
+
 struct ConstraintResult {
-  nlohmann::ordered_json report;
+  std::optional<std::string> skipped; // why the pass did not run; nothing below is set then
+  int blend_frames = 0;
+  std::vector<TargetOutcome> effector_targets;
+  int contact_count = 0;              // contacts held
+  DriftCm mean_drift;                 // over the held contacts
+  std::optional<HipsPathM> hips_path; // unset without a mapped hips joint
+  std::vector<ContactOutcome> contacts;
 };
 
 // Blend time on each side of a hold; "a few frames" at any frame rate (3 at 30 fps).
 inline constexpr double kConstraintBlendSeconds = 0.1;
 
-ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWarp& warp,
-                                  const HumanoidMapping& mapping, const Segmentation& segmentation,
-                                  const std::vector<EffectorTarget>& targets);
+[[nodiscard]] ConstraintResult applyConstraints(Clip& output, const Clip& source,
+                                                const TimeWarp& warp,
+                                                const HumanoidMapping& mapping,
+                                                const Segmentation& segmentation,
+                                                const std::vector<EffectorTarget>& targets);
 
 } // namespace emotionize

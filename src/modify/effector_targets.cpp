@@ -1,5 +1,6 @@
 #include "modify/effector_targets.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -39,38 +40,34 @@ std::span<Transform> framePoseOf(Clip& clip, int frame) {
           static_cast<size_t>(clip.jointCount())};
 }
 
-double roundTo(double value, double step) {
-  return std::round(value / step) * step;
-}
-
 } // namespace
 
-nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, const TimeWarp& warp,
-                                           const WarpedSource& warped,
-                                           const HumanoidMapping& mapping,
-                                           const std::vector<EffectorTarget>& targets,
-                                           int blend_frames) {
-  nlohmann::ordered_json report = nlohmann::ordered_json::array();
+std::vector<TargetOutcome> holdEffectorTargets(Clip& output, const Clip& source,
+                                               const TimeWarp& warp, const WarpedSource& warped,
+                                               const HumanoidMapping& mapping,
+                                               const std::vector<EffectorTarget>& targets,
+                                               int blend_frames) {
+  assert(warp.outputFrameCount() == output.frameCount());
+  std::vector<TargetOutcome> outcomes;
   std::vector<int> changed; // joints whose rotations a hold turned
   for (const EffectorTarget& target : targets) {
-    nlohmann::ordered_json entry;
-    entry["effector"] = std::string(roleName(target.effector));
-    entry["source_time_s"] = target.source_time_s;
+    TargetOutcome& outcome = outcomes.emplace_back();
+    outcome.effector = target.effector;
+    outcome.source_time_s = target.source_time_s;
     const std::optional<IkChain> chain = chainEndingAt(target.effector, mapping);
     const double sourceFrame = (target.source_time_s - source.start_time_s) * source.fps;
     if (!chain) {
-      entry["skipped"] = "no two-bone chain ends at this role (effector targets take leftHand, "
-                         "rightHand, leftFoot, rightFoot)";
+      outcome.skipped = "no two-bone chain ends at this role (effector targets take leftHand, "
+                        "rightHand, leftFoot, rightFoot)";
     } else if (!isChain(output.skeleton, *chain)) {
-      entry["skipped"] = "the rig does not map the chain to this effector";
+      outcome.skipped = "the rig does not map the chain to this effector";
     } else if (!(sourceFrame >= -1e-6 && sourceFrame <= source.frameCount() - 1 + 1e-6)) {
-      entry["skipped"] = "time outside the source clip (" + std::to_string(source.start_time_s) +
-                         " to " + std::to_string(source.timeOf(source.frameCount() - 1)) + " s)";
+      outcome.skipped = "time outside the source clip (" + std::to_string(source.start_time_s) +
+                        " to " + std::to_string(source.timeOf(source.frameCount() - 1)) + " s)";
     } else if (!target.position && !target.orientation) {
-      entry["skipped"] = "neither position nor orientation is to be held";
+      outcome.skipped = "neither position nor orientation is to be held";
     }
-    if (entry.contains("skipped") || warp.source_frame.empty()) {
-      report.push_back(entry);
+    if (outcome.skipped) {
       continue;
     }
 
@@ -112,16 +109,12 @@ nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, con
       }
     }
     const auto [positionAfter, orientationAfter] = errors(output);
-    entry["output_frame"] = held;
-    entry["output_time_s"] = output.timeOf(held);
-    entry["position_error_cm"] = {{"before", roundTo(positionBefore, 0.001)},
-                                  {"after", roundTo(positionAfter, 0.001)}};
-    entry["orientation_error_deg"] = {{"before", roundTo(orientationBefore, 0.001)},
-                                      {"after", roundTo(orientationAfter, 0.001)}};
-    report.push_back(entry);
+    outcome.held =
+        HeldTarget{held, output.timeOf(held),
+                   HoldErrors{positionBefore, positionAfter, orientationBefore, orientationAfter}};
   }
   output.makeHemisphereContinuous(changed);
-  return report;
+  return outcomes;
 }
 
 } // namespace emotionize

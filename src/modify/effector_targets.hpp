@@ -10,9 +10,9 @@
 // rightFoot (thigh, shin, foot). Targets on other roles, on unmapped chains or outside the
 // clip are reported as skipped, with the reason.
 
+#include <optional>
+#include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/clip.hpp"
 #include "mapping/character_file.hpp"
@@ -22,12 +22,34 @@
 
 namespace emotionize {
 
+// How far the effector was from its goal at the held frame, before and after the hold.
+struct HoldErrors {
+  double position_before_cm = 0.0;
+  double position_after_cm = 0.0;
+  double orientation_before_deg = 0.0;
+  double orientation_after_deg = 0.0;
+};
+
+struct HeldTarget {
+  int output_frame = 0;
+  double output_time_s = 0.0;
+  HoldErrors errors;
+};
+
+// One target's outcome: held, or skipped with the reason.
+struct TargetOutcome {
+  Role effector = Role::rightHand;
+  double source_time_s = 0.0;
+  std::optional<std::string> skipped;
+  std::optional<HeldTarget> held; // set exactly when `skipped` is not
+};
+
 // Changes `output` in place (it must be hemisphere-continuous, as a valid Clip is; only the
-// held chains' tracks are re-aligned afterwards); returns one report entry per target, in order.
-nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, const TimeWarp& warp,
-                                           const WarpedSource& warped,
-                                           const HumanoidMapping& mapping,
-                                           const std::vector<EffectorTarget>& targets,
-                                           int blend_frames);
+// held chains' tracks are re-aligned afterwards); `warp` has one source frame per output frame.
+// Returns one outcome per target, in order.
+[[nodiscard]] std::vector<TargetOutcome>
+holdEffectorTargets(Clip& output, const Clip& source, const TimeWarp& warp,
+                    const WarpedSource& warped, const HumanoidMapping& mapping,
+                    const std::vector<EffectorTarget>& targets, int blend_frames);
 
 } // namespace emotionize

@@ -7,7 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "emotion/measure.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gltf_source.hpp"
 #include "mapping/mapping_json.hpp"
@@ -23,12 +23,7 @@ namespace fs = std::filesystem;
 
 // What one animation of the input needs through every emotion.
 struct AnimationWork {
-  const Clip* clip = nullptr;
-  HumanoidMapping mapping;
-  Segmentation segmentation;
-  // Measured once for every emotion; empty for a clip that fails validation, which
-  // applyEmotion then reports.
-  std::optional<ClipMeasurements> measured;
+  PreparedClip prepared;
   AnimationSettings settings; // from the character file
 };
 
@@ -44,55 +39,39 @@ Status writeOutput(const fs::path& path, std::span<const unsigned char> bytes) {
   return writeFileAtomically(path, bytes);
 }
 
-Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
-                                       const ConvertPlan& plan) {
-  Result<HumanoidMapping> mapping = mapHumanoid(clip, plan.character.mapping);
-  if (!mapping) {
-    return mapping.error();
+Result<AnimationWork> prepareAnimation(Clip clip, const fs::path& input, const ConvertPlan& plan) {
+  AnimationSettings settings = settingsFor(plan.character, clip.name);
+  Result<PreparedClip> prepared =
+      prepareClip(std::move(clip), plan.character.mapping, segmentOptionsFor(settings));
+  if (!prepared) {
+    return prepared.error();
   }
-  for (const std::string& warning : mapping->warnings) {
-    spdlog::warn("{}: {}: {}", input.string(), clip.name, warning);
+  for (const std::string& warning : prepared->mapping().warnings) {
+    spdlog::warn("{}: {}: {}", input.string(), prepared->clip().name, warning);
   }
-  AnimationWork work;
-  work.clip = &clip;
-  work.settings = settingsFor(plan.character, clip.name);
-  work.segmentation = segmentClip(clip, *mapping, segmentOptionsFor(work.settings));
-  if (!clip.validate()) {
-    work.measured = measureClip(clip, *mapping, work.segmentation);
-  }
-  work.mapping = std::move(mapping.value());
-  return work;
+  return AnimationWork{std::move(prepared.value()), std::move(settings)};
 }
 
-// The variant of every animation for one emotion; its report section goes into `sections`.
+// The variant of every animation for one emotion; its report entries go into `sections`.
 Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
                                      const EmotionChoice& emotion, const fs::path& output,
                                      const ConvertPlan& plan,
                                      std::vector<ReportAnimation>& sections) {
   std::vector<Clip> clips;
   for (std::size_t a = 0; a < work.size(); ++a) {
-    const AnimationWork& animation = work[a];
-    Result<EmotionResult> result =
-        animation.measured
-            ? applyEmotion(*animation.clip, animation.mapping, animation.segmentation,
-                           emotion.profile, plan.chain, *animation.measured)
-            : applyEmotion(*animation.clip, animation.mapping, animation.segmentation,
-                           emotion.profile, plan.chain);
+    const PreparedClip& prepared = work[a].prepared;
+    Result<EmotionResult> result = applyEmotion(prepared, emotion.profile, plan.chain);
     if (!result) {
       return Error{result.error().where, "emotion '" + emotion.name + "': " + result.error().what};
     }
-    nlohmann::ordered_json section;
-    section["output"] = output.filename().string(); // beside the report, so it can move
-    for (const auto& [key, value] : result->report.items()) {
-      section[key] = value;
-    }
+    // The output's name alone: it lies beside the report, so both can move.
+    ReportEmotion entry{emotion.name, output.filename().string(), std::move(result->summary), {}};
     if (plan.constraints) {
-      section["constraints"] =
-          applyConstraints(result->clip, *work[a].clip, result->warp, work[a].mapping,
-                           work[a].segmentation, work[a].settings.effector_targets)
-              .report;
+      entry.constraints =
+          applyConstraints(result->clip, prepared.clip(), result->warp, prepared.mapping(),
+                           prepared.segmentation(), work[a].settings.effector_targets);
     }
-    sections[a].emotions[emotion.name] = std::move(section);
+    sections[a].emotions.push_back(std::move(entry));
     clips.push_back(std::move(result->clip));
   }
   return clips;
@@ -114,8 +93,8 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   }
 
   std::vector<AnimationWork> work;
-  for (const Clip& clip : file->clips) {
-    Result<AnimationWork> prepared = prepareAnimation(clip, input, plan);
+  for (Clip& clip : file->clips) {
+    Result<AnimationWork> prepared = prepareAnimation(std::move(clip), input, plan);
     if (!prepared) {
       return inputFailed(prepared.error().message());
     }
@@ -123,7 +102,7 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   }
   std::vector<ReportAnimation> sections;
   for (const AnimationWork& animation : work) {
-    sections.push_back({animation.clip, &animation.segmentation});
+    sections.push_back({&animation.prepared.clip(), &animation.prepared.segmentation(), {}});
   }
 
   // Everything is computed and encoded before the first write, so a failing emotion or clip
@@ -143,8 +122,9 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
     }
     encoded.push_back(std::move(bytes.value()));
   }
-  const std::string report = formatReport(buildReport(
-      input, mappingToJson(work.front().mapping, work.front().clip->skeleton), sections));
+  const PreparedClip& first = work.front().prepared;
+  const std::string report = formatReport(
+      buildReport(input, mappingToJson(first.mapping(), first.clip().skeleton), sections));
 
   FileOutcome outcome;
   if (plan.dry_run) {

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "pipeline/report_json.hpp"
 #include "segment/segmentation_json.hpp"
 
 namespace emotionize {
@@ -71,8 +72,11 @@ ordered_json buildReport(const std::filesystem::path& input, const ordered_json&
     for (const auto& [key, value] : segmentation.items()) {
       entry[key] = value;
     }
-    entry["emotions"] =
-        animation.emotions.is_object() ? animation.emotions : ordered_json::object();
+    ordered_json emotions = ordered_json::object();
+    for (const ReportEmotion& emotion : animation.emotions) {
+      emotions[emotion.name] = emotionToJson(emotion.output, emotion.summary, emotion.constraints);
+    }
+    entry["emotions"] = std::move(emotions);
     list.push_back(std::move(entry));
   }
   report["animations"] = std::move(list);

@@ -8,8 +8,8 @@
 //    "animations": [{"name", "fps", "frames", "duration_s", "start_s",
 //                    "main_effector", "periods", "foot_contacts",   (segmentationToJson)
 //                    "emotions": {...}}]}
-// "emotions" is an object keyed by emotion name, filled by the modifier stage; buildReport
-// copies what the caller passes (an empty object by default).
+// "emotions" is an object keyed by emotion name: what the modifier chain and the constraint pass
+// did for each variant (pipeline/report_json.hpp); empty for `emotionize segment`.
 //
 // formatReport gives the text that is written: two-space indentation, keys in the order above
 // (insertion order, never sorted), every non-integer number rounded to 6 significant digits
@@ -18,22 +18,33 @@
 // cleanly.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/clip.hpp"
+#include "modify/chain.hpp"
+#include "modify/constraints.hpp"
 #include "segment/segmentation.hpp"
 
 namespace emotionize {
 
 inline constexpr const char* kReportSchema = "emotionize-report/1";
 
+// One emotional variant of an animation.
+struct ReportEmotion {
+  std::string name;   // the key in "emotions"
+  std::string output; // the variant's file name (beside the report, so both can move)
+  EmotionSummary summary;
+  std::optional<ConstraintResult> constraints; // unset when the pass was not asked for
+};
+
 struct ReportAnimation {
   const Clip* clip = nullptr;
   const Segmentation* segmentation = nullptr;
-  nlohmann::ordered_json emotions = nlohmann::ordered_json::object();
+  std::vector<ReportEmotion> emotions;
 };
 
 // `mapping` is the mapping section (mappingToJson); animations without a clip or a

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "core/result.hpp"
 #include "mapping/humanoid_role.hpp"
 
 namespace emotionize {
@@ -35,5 +36,13 @@ struct Segmentation {
   std::vector<Period> periods;
   std::vector<FootContact> contacts;
 };
+
+// Whether the periods tile a clip of `frameCount` frames as described above; the error names
+// the first period that does not (where = "segmentation: periods[i]").
+[[nodiscard]] Status checkTiling(const Segmentation& segmentation, int frameCount);
+// The weaker form a time-warped segmentation keeps (modify/speed.hpp warpSegmentation): every
+// period lies within the clip's frames, in order, each starting where the previous ended; a
+// period may be a single instant. For debug assertions.
+[[nodiscard]] bool periodsWithin(const Segmentation& segmentation, int frameCount);
 
 } // namespace emotionize

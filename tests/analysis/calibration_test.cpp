@@ -35,11 +35,10 @@ EmotionProfile knownProfile() {
 
 TEST(Calibration, RecoversTheProfileThatMadeAnOutput) {
   const Take neutral = sampleWalk();
-  Result<EmotionResult> made =
-      applyEmotion(neutral.clip, neutral.mapping, neutral.segmentation, knownProfile(), {});
+  Result<EmotionResult> made = applyEmotion(neutral.prepared, knownProfile(), {});
   ASSERT_TRUE(made.ok());
   const StyleChange target =
-      measureStyleChange(neutral, outputTake(neutral, std::move(made->clip), made->warp));
+      measureStyleChange(neutral.measures, measureOutput(neutral, made->clip, made->warp));
 
   Result<CalibrationResult> fit = calibrateProfile(neutral, target, EmotionProfile{});
   ASSERT_TRUE(fit.ok()) << fit.error().message();

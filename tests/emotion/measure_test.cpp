@@ -39,22 +39,5 @@ TEST(Measure, KnownAmplitudesAnglesAndDuration) {
   EXPECT_GT(m.effector_speed_mps, 0.1);
 }
 
-TEST(Measure, ComparisonGivesRatiosAndChanges) {
-  ClipMeasurements before;
-  before.duration_s = 2.0;
-  before.effector_speed_mps = 1.0;
-  before.range_amplitude_deg = {10.0, 0.0, 4.0};
-  before.head_pitch_deg = 5.0;
-  ClipMeasurements after = before;
-  after.duration_s = 3.0;
-  after.range_amplitude_deg = {12.0, 1.0, 4.0};
-  after.head_pitch_deg = 17.5;
-  const auto json = compareMeasurements(before, after);
-  EXPECT_DOUBLE_EQ(json["tempo"]["ratio"].get<double>(), 1.5);
-  EXPECT_DOUBLE_EQ(json["range"]["A"]["ratio"].get<double>(), 1.2);
-  EXPECT_TRUE(json["range"]["B"]["ratio"].is_null()); // nothing to compare against
-  EXPECT_DOUBLE_EQ(json["posture"]["head_pitch_deg"]["change"].get<double>(), 12.5);
-}
-
 } // namespace
 } // namespace emotionize

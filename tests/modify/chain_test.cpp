@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "emotion/library.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "modify/chain.hpp"
 #include "modify/synthetic_humanoid.hpp"
 
@@ -25,6 +26,17 @@ EmotionProfile strongProfile() {
   return p;
 }
 
+PreparedClip prepared(const test::SyntheticHumanoid& h) {
+  Result<PreparedClip> prepared = prepareClip(h.clip, h.mapping, h.segmentation);
+  EXPECT_TRUE(prepared.ok()) << prepared.error().message();
+  return std::move(prepared.value());
+}
+
+// The ratio and the difference the report gives (pipeline/report_json.hpp).
+double ratio(double before, double after) {
+  return after / before;
+}
+
 void expectFinite(const Clip& clip) {
   for (const Transform& t : clip.frames) {
     for (int c = 0; c < 3; ++c) {
@@ -38,9 +50,10 @@ void expectFinite(const Clip& clip) {
 
 TEST(Chain, NeutralProfileIsTheIdentity) {
   const auto h = syntheticHumanoid();
+  const PreparedClip input = prepared(h);
   const Result<EmotionProfile> neutral = loadEmotion("neutral");
   ASSERT_TRUE(neutral.ok()) << neutral.error().message();
-  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, *neutral, {});
+  const auto result = applyEmotion(input, *neutral, {});
   ASSERT_TRUE(result.ok()) << result.error().message();
   EXPECT_LT(maxDifference(result->clip, h.clip), 1e-6);
   EXPECT_EQ(result->clip.frameCount(), h.clip.frameCount());
@@ -48,9 +61,10 @@ TEST(Chain, NeutralProfileIsTheIdentity) {
 
 TEST(Chain, IdentityAtTheInputRateReturnsTheInputBitForBit) {
   const auto h = syntheticHumanoid();
+  const PreparedClip input = prepared(h);
   const Result<EmotionProfile> neutral = loadEmotion("neutral");
   ASSERT_TRUE(neutral.ok()) << neutral.error().message();
-  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, *neutral, {});
+  const auto result = applyEmotion(input, *neutral, {});
   ASSERT_TRUE(result.ok()) << result.error().message();
   ASSERT_EQ(result->clip.frames.size(), h.clip.frames.size());
   for (size_t i = 0; i < h.clip.frames.size(); ++i) {
@@ -68,19 +82,20 @@ TEST(Chain, IdentityAtTheInputRateReturnsTheInputBitForBit) {
   // At another rate the identity profile still resamples.
   ChainOptions options;
   options.output_fps = 2.0 * h.clip.fps;
-  const auto faster = applyEmotion(h.clip, h.mapping, h.segmentation, *neutral, options);
+  const auto faster = applyEmotion(input, *neutral, options);
   ASSERT_TRUE(faster.ok()) << faster.error().message();
   EXPECT_GT(faster->clip.frameCount(), h.clip.frameCount());
 }
 
 TEST(Chain, IntensityZeroIsTheIdentityForEveryShippedEmotion) {
   const auto h = syntheticHumanoid();
+  const PreparedClip input = prepared(h);
   for (const ShippedEmotion& shipped : listShippedEmotions()) {
     const Result<EmotionProfile> profile = loadEmotion(shipped.name);
     ASSERT_TRUE(profile.ok()) << profile.error().message();
     ChainOptions options;
     options.intensity = 0.0;
-    const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, *profile, options);
+    const auto result = applyEmotion(input, *profile, options);
     ASSERT_TRUE(result.ok()) << result.error().message();
     EXPECT_EQ(result->clip.frameCount(), h.clip.frameCount()) << shipped.name;
     EXPECT_LT(maxDifference(result->clip, h.clip), 1e-6) << shipped.name;
@@ -89,9 +104,10 @@ TEST(Chain, IntensityZeroIsTheIdentityForEveryShippedEmotion) {
 
 TEST(Chain, StrongProfileKeepsSkeletonAndGivesFiniteValidOutput) {
   const auto h = syntheticHumanoid();
+  const PreparedClip input = prepared(h);
   ChainOptions options;
   options.intensity = 2.0;
-  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), options);
+  const auto result = applyEmotion(input, strongProfile(), options);
   ASSERT_TRUE(result.ok()) << result.error().message();
   const Clip& out = result->clip;
   expectFinite(out);
@@ -103,85 +119,64 @@ TEST(Chain, StrongProfileKeepsSkeletonAndGivesFiniteValidOutput) {
   EXPECT_NEAR(out.duration(), 4.0 * h.clip.duration(), 1.0 / out.fps);
 }
 
-TEST(Chain, ReportMeasuresWhatTheModifiersDid) {
+TEST(Chain, SummaryMeasuresWhatTheModifiersDid) {
   const auto h = syntheticHumanoid();
-  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), {});
+  const PreparedClip input = prepared(h);
+  const auto result = applyEmotion(input, strongProfile(), {});
   ASSERT_TRUE(result.ok()) << result.error().message();
-  const auto& report = result->report;
-  EXPECT_EQ(report["profile"]["name"], "strong");
-  EXPECT_EQ(report["domains"], nlohmann::ordered_json({"range", "posture", "speed"}));
-  const auto& measured = report["measured"];
-  EXPECT_NEAR(measured["tempo"]["ratio"].get<double>(), 2.0, 0.02);
-  EXPECT_NEAR(measured["range"]["A"]["ratio"].get<double>(), 1.5, 0.05);
-  EXPECT_NEAR(measured["range"]["B"]["ratio"].get<double>(), 0.5, 0.05);
-  EXPECT_NEAR(measured["range"]["bounce"]["ratio"].get<double>(), 2.0, 0.1);
-  EXPECT_NEAR(measured["posture"]["head_pitch_deg"]["change"].get<double>(), 16.0, 0.5);
-  EXPECT_NEAR(measured["posture"]["spine_pitch_deg"]["change"].get<double>(), 6.0, 0.3);
-  ASSERT_EQ(report["periods"].size(), 4U);
-  const auto& first = report["periods"][0];
-  EXPECT_EQ(first["category"], "outgoing");
-  EXPECT_DOUBLE_EQ(first["source_end_s"].get<double>(), 0.5);
-  EXPECT_NEAR(first["output_end_s"].get<double>(), 1.0, 1e-3);
-  EXPECT_NEAR(first["time_factor"].get<double>(), 0.5, 1e-3);
+  const EmotionSummary& summary = result->summary;
+  EXPECT_EQ(summary.profile_name, "strong");
+  EXPECT_EQ(summary.domains, (std::vector<Domain>{Domain::range, Domain::posture, Domain::speed}));
+  const ClipMeasurements& before = summary.measured_before;
+  const ClipMeasurements& after = summary.measured_after;
+  EXPECT_EQ(before.duration_s, input.measured().duration_s);
+  EXPECT_NEAR(ratio(before.duration_s, after.duration_s), 2.0, 0.02);
+  EXPECT_NEAR(ratio(before.range_amplitude_deg[0], after.range_amplitude_deg[0]), 1.5, 0.05);
+  EXPECT_NEAR(ratio(before.range_amplitude_deg[1], after.range_amplitude_deg[1]), 0.5, 0.05);
+  EXPECT_NEAR(ratio(before.bounce_amplitude_m, after.bounce_amplitude_m), 2.0, 0.1);
+  EXPECT_NEAR(after.head_pitch_deg - before.head_pitch_deg, 16.0, 0.5);
+  EXPECT_NEAR(after.spine_pitch_deg - before.spine_pitch_deg, 6.0, 0.3);
+  ASSERT_EQ(summary.periods.size(), 4U);
+  const PeriodTiming& first = summary.periods[0];
+  EXPECT_EQ(first.category, PeriodCategory::outgoing);
+  EXPECT_DOUBLE_EQ(first.source_end_s, 0.5);
+  EXPECT_NEAR(first.output_end_s, 1.0, 1e-3);
+  ASSERT_TRUE(first.time_factor.has_value());
+  EXPECT_NEAR(*first.time_factor, 0.5, 1e-3);
 }
 
 TEST(Chain, DomainsRunPartOfTheChain) {
   const auto h = syntheticHumanoid();
+  const PreparedClip input = prepared(h);
   ChainOptions options;
   options.domains = {Domain::speed};
-  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), options);
+  const auto result = applyEmotion(input, strongProfile(), options);
   ASSERT_TRUE(result.ok()) << result.error().message();
-  const auto& measured = result->report["measured"];
-  EXPECT_NEAR(measured["range"]["B"]["ratio"].get<double>(), 1.0, 0.02);
-  EXPECT_NEAR(measured["posture"]["head_pitch_deg"]["change"].get<double>(), 0.0, 0.2);
-  EXPECT_NEAR(measured["tempo"]["ratio"].get<double>(), 2.0, 0.02);
+  const ClipMeasurements& before = result->summary.measured_before;
+  const ClipMeasurements& after = result->summary.measured_after;
+  EXPECT_NEAR(ratio(before.range_amplitude_deg[1], after.range_amplitude_deg[1]), 1.0, 0.02);
+  EXPECT_NEAR(after.head_pitch_deg - before.head_pitch_deg, 0.0, 0.2);
+  EXPECT_NEAR(ratio(before.duration_s, after.duration_s), 2.0, 0.02);
 
   options.domains = {Domain::posture};
-  const auto posture = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), options);
+  const auto posture = applyEmotion(input, strongProfile(), options);
   ASSERT_TRUE(posture.ok());
   EXPECT_EQ(posture->clip.frameCount(), h.clip.frameCount());
 }
 
-TEST(Chain, RejectsBadOptionsAndSegmentations) {
+TEST(Chain, RejectsBadOptions) {
   const auto h = syntheticHumanoid();
+  const PreparedClip input = prepared(h);
   ChainOptions options;
   options.intensity = 2.5;
-  const auto intensity = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), options);
+  const auto intensity = applyEmotion(input, strongProfile(), options);
   ASSERT_FALSE(intensity.ok());
   EXPECT_EQ(intensity.error().message(), "--intensity: expected a number in [0, 2], got 2.500000");
-
-  Segmentation gap = h.segmentation;
-  gap.periods[2].start_frame = 31;
-  const auto bad = applyEmotion(h.clip, h.mapping, gap, strongProfile(), {});
-  ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().message(),
-            "segmentation: periods[2]: frames 31..45 do not continue the tiling at frame 30");
-
-  Segmentation short_ = h.segmentation;
-  short_.periods.pop_back();
-  const auto shortResult = applyEmotion(h.clip, h.mapping, short_, strongProfile(), {});
-  ASSERT_FALSE(shortResult.ok());
-  EXPECT_EQ(shortResult.error().message(),
-            "segmentation: periods end at frame 45, expected the clip's last frame 60");
-}
-
-TEST(Chain, PremeasuredOverloadEqualsTheOtherAndOnlyTheOtherValidates) {
-  const auto h = syntheticHumanoid();
-  const ClipMeasurements measured = measureClip(h.clip, h.mapping, h.segmentation);
-  const auto plain = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), {});
-  const auto premeasured =
-      applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), {}, measured);
-  ASSERT_TRUE(plain.ok() && premeasured.ok());
-  ASSERT_EQ(plain->clip.frames.size(), premeasured->clip.frames.size());
-  EXPECT_EQ(maxDifference(plain->clip, premeasured->clip), 0.0);
-  EXPECT_EQ(plain->report, premeasured->report);
-
-  Clip flipped = h.clip;
-  flipped.local(5, 0).rotation = -flipped.local(5, 0).rotation;
-  const auto invalid = applyEmotion(flipped, h.mapping, h.segmentation, strongProfile(), {});
-  ASSERT_FALSE(invalid.ok());
-  EXPECT_EQ(invalid.error().where, "synthetic");
-  EXPECT_NE(invalid.error().what.find("flips hemisphere"), std::string::npos);
+  options.intensity = 1.0;
+  options.output_fps = -1.0;
+  const auto fps = applyEmotion(input, strongProfile(), options);
+  ASSERT_FALSE(fps.ok());
+  EXPECT_EQ(fps.error().where, "output fps");
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include "core/pose.hpp"
 #include "emotion/library.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "io/bvh_reader.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "modify/chain.hpp"
@@ -224,12 +225,13 @@ TEST(Constraints, PerturbedLegsReturnToThePlantedFoot) {
       applyConstraints(output, w.clip, warp, w.mapping, w.segmentation, {});
   EXPECT_LT(maxContactError(w, output, warp), 1e-3F);
   EXPECT_FALSE(output.validate().has_value());
-  ASSERT_EQ(result.report["contacts"].size(), w.segmentation.contacts.size());
-  for (const auto& contact : result.report["contacts"]) {
-    EXPECT_LT(contact["drift_cm"]["after"].get<double>(), 0.1);
-    EXPECT_GT(contact["drift_cm"]["before"].get<double>(), 1.0);
-    EXPECT_GT(contact["max_correction_deg"].get<double>(), 1.0);
-    EXPECT_LT(contact["max_target_error_mm"].get<double>(), 1.0);
+  ASSERT_EQ(result.contacts.size(), w.segmentation.contacts.size());
+  for (const ContactOutcome& contact : result.contacts) {
+    ASSERT_TRUE(contact.held.has_value()) << *contact.not_held;
+    EXPECT_LT(contact.held->drift.after, 0.1);
+    EXPECT_GT(contact.held->drift.before, 1.0);
+    EXPECT_GT(contact.held->max_correction_deg, 1.0);
+    EXPECT_LT(contact.held->max_target_error_mm, 1.0);
   }
 }
 
@@ -262,8 +264,9 @@ TEST(Constraints, PelvisDropsWhenAPlantedLegCannotReach) {
       applyConstraints(output, w.clip, warp, w.mapping, w.segmentation, {});
   EXPECT_LT(maxContactError(w, output, warp), 1e-3F);
   double maxDrop = 0.0;
-  for (const auto& contact : result.report["contacts"]) {
-    maxDrop = std::max(maxDrop, contact["pelvis_lowered_cm"].get<double>());
+  for (const ContactOutcome& contact : result.contacts) {
+    ASSERT_TRUE(contact.held.has_value());
+    maxDrop = std::max(maxDrop, contact.held->pelvis_lowered_cm);
   }
   EXPECT_GT(maxDrop, 2.0);
 }
@@ -338,13 +341,13 @@ TEST(Constraints, SlowerWarpKeepsFeetPlantedAndCoversTheSameGround) {
   const ConstraintResult result =
       applyConstraints(output, w.clip, warp, w.mapping, w.segmentation, {});
   EXPECT_LT(maxContactError(w, output, warp), 1e-3F);
-  const auto& contact = result.report["contacts"][0];
-  const int first = contact["source_frames"][0].get<int>();
-  EXPECT_EQ(contact["output_frames"][0].get<int>(), 2 * first);
-  EXPECT_NEAR(result.report["hips_path_m"]["output"].get<double>(),
-              result.report["hips_path_m"]["source"].get<double>(), 1e-3);
-  EXPECT_LT(result.report["mean_drift_cm"]["after"].get<double>(),
-            result.report["mean_drift_cm"]["source"].get<double>() + 0.1);
+  ASSERT_FALSE(result.contacts.empty());
+  const ContactOutcome& contact = result.contacts[0];
+  ASSERT_TRUE(contact.held.has_value());
+  EXPECT_EQ(contact.held->output_first, 2 * contact.source_first);
+  ASSERT_TRUE(result.hips_path.has_value());
+  EXPECT_NEAR(result.hips_path->output, result.hips_path->source, 1e-3);
+  EXPECT_LT(result.mean_drift.after, result.mean_drift.source + 0.1);
 }
 
 TEST(Constraints, EffectorTargetHoldsTheHandAtItsMoment) {
@@ -361,18 +364,19 @@ TEST(Constraints, EffectorTargetHoldsTheHandAtItsMoment) {
                                                {Role::leftHand, 99.0, true, false}};
   const ConstraintResult result =
       applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation, targets);
-  const auto& held = result.report["effector_targets"];
+  const std::vector<TargetOutcome>& held = result.effector_targets;
   ASSERT_EQ(held.size(), 3U);
-  EXPECT_EQ(held[0]["output_frame"].get<int>(), 30);
-  EXPECT_GT(held[0]["position_error_cm"]["before"].get<double>(), 5.0);
-  EXPECT_LT(held[0]["position_error_cm"]["after"].get<double>(), 0.1);
-  EXPECT_LT(held[0]["orientation_error_deg"]["after"].get<double>(), 0.1);
+  ASSERT_TRUE(held[0].held.has_value()) << *held[0].skipped;
+  EXPECT_EQ(held[0].held->output_frame, 30);
+  EXPECT_GT(held[0].held->errors.position_before_cm, 5.0);
+  EXPECT_LT(held[0].held->errors.position_after_cm, 0.1);
+  EXPECT_LT(held[0].held->errors.orientation_after_deg, 0.1);
   const int hand = w.mapping.joint(Role::leftHand);
   EXPECT_LT(glm::length(modelPose(output, 30)[hand].translation -
                         modelPose(w.clip, 30)[hand].translation),
             1e-3F);
-  EXPECT_TRUE(held[1].contains("skipped"));
-  EXPECT_TRUE(held[2].contains("skipped"));
+  EXPECT_TRUE(held[1].skipped && !held[1].held);
+  EXPECT_TRUE(held[2].skipped && !held[2].held);
 }
 
 TEST(Constraints, MismatchedWarpIsReportedAndChangesNothing) {
@@ -384,8 +388,8 @@ TEST(Constraints, MismatchedWarpIsReportedAndChangesNothing) {
   TimeWarp warp = identityWarp(w.clip); // one entry short per extra frame
   const ConstraintResult result =
       applyConstraints(output, w.clip, warp, w.mapping, w.segmentation, {});
-  ASSERT_TRUE(result.report.contains("skipped"));
-  EXPECT_NE(result.report["skipped"].get<std::string>().find("time warp"), std::string::npos);
+  ASSERT_TRUE(result.skipped.has_value());
+  EXPECT_NE(result.skipped->find("time warp"), std::string::npos);
   EXPECT_EQ(output.frames.size(), resized.frames.size());
   EXPECT_EQ(output.local(3, 7).rotation, resized.local(3, 7).rotation);
 }
@@ -400,19 +404,21 @@ TEST_P(SharedLocomotion, PlantedFeetDriftNoMoreThanInTheSource) {
   EMOTIONIZE_REQUIRE_SHARED(relative);
   const Result<MotionFile> file = readBvh(test::sharedData(relative), {});
   ASSERT_TRUE(file.ok()) << file.error().message();
-  const Clip& source = file->clips.front();
-  const Result<HumanoidMapping> mapping = mapHumanoid(source, {});
-  ASSERT_TRUE(mapping.ok()) << mapping.error().message();
-  const Segmentation segmentation = segmentClip(source, *mapping, {});
+  const Result<PreparedClip> prepared =
+      prepareClip(file->clips.front(), MappingOverrides{}, SegmentOptions{});
+  ASSERT_TRUE(prepared.ok()) << prepared.error().message();
+  const Clip& source = prepared->clip();
+  const HumanoidMapping& mapping = prepared->mapping();
+  const Segmentation& segmentation = prepared->segmentation();
   ASSERT_FALSE(segmentation.contacts.empty()) << relative;
   for (const char* emotion : {"angry", "sad", "happy"}) {
     const Result<EmotionProfile> profile = loadEmotion(emotion);
     ASSERT_TRUE(profile.ok()) << profile.error().message();
-    Result<EmotionResult> emotional = applyEmotion(source, *mapping, segmentation, *profile, {});
+    Result<EmotionResult> emotional = applyEmotion(*prepared, *profile, {});
     ASSERT_TRUE(emotional.ok()) << emotional.error().message();
     const Clip before = emotional->clip;
     const ConstraintResult result =
-        applyConstraints(emotional->clip, source, emotional->warp, *mapping, segmentation, {});
+        applyConstraints(emotional->clip, source, emotional->warp, mapping, segmentation, {});
     const Clip& output = emotional->clip;
     EXPECT_FALSE(output.validate().has_value()) << *output.validate();
     // Everything but the legs keeps its local transform; the hips joint may only drop.
@@ -420,8 +426,8 @@ TEST_P(SharedLocomotion, PlantedFeetDriftNoMoreThanInTheSource) {
     for (const Role role :
          {Role::leftUpperLeg, Role::leftLowerLeg, Role::leftFoot, Role::leftToes,
           Role::rightUpperLeg, Role::rightLowerLeg, Role::rightFoot, Role::rightToes, Role::hips}) {
-      if (mapping->has(role)) {
-        leg[mapping->joint(role)] = true;
+      if (mapping.has(role)) {
+        leg[mapping.joint(role)] = true;
       }
     }
     size_t changed = 0;
@@ -432,28 +438,26 @@ TEST_P(SharedLocomotion, PlantedFeetDriftNoMoreThanInTheSource) {
       }
     }
     EXPECT_EQ(changed, 0U) << relative << " " << emotion;
-    ASSERT_FALSE(result.report.contains("skipped")) << result.report.dump();
-    const auto& mean = result.report["mean_drift_cm"];
+    ASSERT_FALSE(result.skipped.has_value()) << *result.skipped;
+    const DriftCm& mean = result.mean_drift;
     double worstExcessAfter = -1e9;
     double worstExcessBefore = -1e9;
-    for (const auto& contact : result.report["contacts"]) {
-      const double sourceDrift = contact["drift_cm"]["source"].get<double>();
-      worstExcessAfter =
-          std::max(worstExcessAfter, contact["drift_cm"]["after"].get<double>() - sourceDrift);
-      worstExcessBefore =
-          std::max(worstExcessBefore, contact["drift_cm"]["before"].get<double>() - sourceDrift);
+    for (const ContactOutcome& contact : result.contacts) {
+      if (!contact.held) {
+        continue;
+      }
+      const DriftCm& drift = contact.held->drift;
+      worstExcessAfter = std::max(worstExcessAfter, drift.after - drift.source);
+      worstExcessBefore = std::max(worstExcessBefore, drift.before - drift.source);
     }
     std::printf("| %s | %s | %d | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
-                std::filesystem::path(relative).stem().c_str(), emotion,
-                result.report["contact_count"].get<int>(), mean["source"].get<double>(),
-                mean["before"].get<double>(), mean["after"].get<double>(), worstExcessBefore,
-                worstExcessAfter);
-    EXPECT_LE(mean["after"].get<double>(), mean["source"].get<double>() + 0.5)
-        << relative << " " << emotion;
+                std::filesystem::path(relative).stem().c_str(), emotion, result.contact_count,
+                mean.source, mean.before, mean.after, worstExcessBefore, worstExcessAfter);
+    EXPECT_LE(mean.after, mean.source + 0.5) << relative << " " << emotion;
     EXPECT_LE(worstExcessAfter, 2.0) << relative << " " << emotion;
-    EXPECT_NEAR(result.report["hips_path_m"]["output"].get<double>(),
-                result.report["hips_path_m"]["source"].get<double>(),
-                0.02 * result.report["hips_path_m"]["source"].get<double>() + 0.01)
+    ASSERT_TRUE(result.hips_path.has_value());
+    EXPECT_NEAR(result.hips_path->output, result.hips_path->source,
+                0.02 * result.hips_path->source + 0.01)
         << relative << " " << emotion;
   }
 }
@@ -516,10 +520,12 @@ TEST(Constraints, OrientationOnlyTargetTurnsTheHandAlone) {
   const ConstraintResult result =
       applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation,
                        {{Role::leftHand, 0.5, false, true}});
-  const auto& held = result.report["effector_targets"][0];
-  EXPECT_EQ(held["output_frame"].get<int>(), 15);
-  EXPECT_GT(held["orientation_error_deg"]["before"].get<double>(), 30.0);
-  EXPECT_LT(held["orientation_error_deg"]["after"].get<double>(), 0.1);
+  ASSERT_EQ(result.effector_targets.size(), 1U);
+  const TargetOutcome& held = result.effector_targets[0];
+  ASSERT_TRUE(held.held.has_value()) << *held.skipped;
+  EXPECT_EQ(held.held->output_frame, 15);
+  EXPECT_GT(held.held->errors.orientation_before_deg, 30.0);
+  EXPECT_LT(held.held->errors.orientation_after_deg, 0.1);
   EXPECT_EQ(output.local(15, forearm).rotation, before.local(15, forearm).rotation);
   // Outside the hold window nothing changed.
   EXPECT_EQ(output.local(25, hand).rotation, before.local(25, hand).rotation);
@@ -536,10 +542,10 @@ TEST(Constraints, BadContactsAreReportedNotHeld) {
                              {Side::center, 1, 9}};
   const ConstraintResult result =
       applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation, {});
-  EXPECT_EQ(result.report["contact_count"].get<int>(), 0);
-  ASSERT_EQ(result.report["contacts"].size(), 4U);
-  for (const auto& contact : result.report["contacts"]) {
-    EXPECT_TRUE(contact.contains("not_held")) << contact.dump();
+  EXPECT_EQ(result.contact_count, 0);
+  ASSERT_EQ(result.contacts.size(), 4U);
+  for (const ContactOutcome& contact : result.contacts) {
+    EXPECT_TRUE(contact.not_held && !contact.held);
   }
   // No contact held: the legs only moved where the floor demanded it.
   const int thigh = w.mapping.joint(Role::rightUpperLeg);

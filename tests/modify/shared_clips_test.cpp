@@ -18,38 +18,28 @@
 #include <cmath>
 
 #include "emotion/library.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "io/motion_reader.hpp"
-#include "mapping/joint_mapper.hpp"
 #include "modify/chain.hpp"
-#include "segment/segmenter.hpp"
 #include "support/test_paths.hpp"
 
 namespace emotionize {
 namespace {
 
-struct Loaded {
-  Clip clip;
-  HumanoidMapping mapping;
-  Segmentation segmentation;
-};
-
-Loaded load(const std::string& relative) {
+PreparedClip load(const std::string& relative) {
   Result<MotionFile> file = readMotionFile(test::sharedData(relative), {});
   EXPECT_TRUE(file.ok()) << file.error().message();
-  Loaded out;
-  out.clip = file->clips.front();
-  Result<HumanoidMapping> mapping = mapHumanoid(out.clip, {});
-  EXPECT_TRUE(mapping.ok()) << mapping.error().message();
-  out.mapping = *mapping;
-  out.segmentation = segmentClip(out.clip, out.mapping, {});
-  return out;
+  Result<PreparedClip> prepared =
+      prepareClip(file->clips.front(), MappingOverrides{}, SegmentOptions{});
+  EXPECT_TRUE(prepared.ok()) << prepared.error().message();
+  return std::move(prepared.value());
 }
 
 // The duration the profile asks for: every period divided by tempo × its category's factor.
-double askedDuration(const Loaded& in, const SpeedSettings& speed) {
+double askedDuration(const PreparedClip& in, const SpeedSettings& speed) {
   double total = 0.0;
-  for (const Period& p : in.segmentation.periods) {
-    total += (p.end_frame - p.start_frame) / in.clip.fps /
+  for (const Period& p : in.segmentation().periods) {
+    total += (p.end_frame - p.start_frame) / in.clip().fps /
              (speed.tempo_factor * speed.factorFor(p.category));
   }
   return total;
@@ -78,44 +68,46 @@ void expectWithin(double measured, double asked, double relative, double absolut
 }
 
 void checkClip(const std::string& relative) {
-  const Loaded in = load(relative);
+  const PreparedClip in = load(relative);
   for (const char* name : {"angry", "sad", "happy"}) {
     const Result<EmotionProfile> profile =
         loadEmotion((shippedEmotionsDir() / "thesis" / (std::string(name) + ".json")).string());
     ASSERT_TRUE(profile.ok()) << profile.error().message();
-    const auto result = applyEmotion(in.clip, in.mapping, in.segmentation, *profile, {});
+    const auto result = applyEmotion(in, *profile, {});
     ASSERT_TRUE(result.ok()) << result.error().message();
     const std::string where = relative + " " + name + ": ";
-    const auto& measured = result->report["measured"];
+    const ClipMeasurements& before = result->summary.measured_before;
+    const ClipMeasurements& after = result->summary.measured_after;
     EXPECT_FALSE(result->clip.validate().has_value()) << where << *result->clip.validate();
     ChainOptions exaggerated;
     exaggerated.intensity = 2.0;
-    const auto strong = applyEmotion(in.clip, in.mapping, in.segmentation, *profile, exaggerated);
+    const auto strong = applyEmotion(in, *profile, exaggerated);
     ASSERT_TRUE(strong.ok()) << strong.error().message();
     // validate() checks every value is finite, rotations unit and hemisphere-continuous.
     EXPECT_FALSE(strong->clip.validate().has_value()) << where << *strong->clip.validate();
-    EXPECT_EQ(strong->clip.skeleton.names, in.clip.skeleton.names);
+    EXPECT_EQ(strong->clip.skeleton.names, in.clip().skeleton.names);
 
-    const double durationRatio = askedDuration(in, profile->speed) / in.clip.duration();
-    expectWithin(measured["tempo"]["ratio"].get<double>(), durationRatio, 0.1, 0.0,
+    const double durationRatio = askedDuration(in, profile->speed) / in.clip().duration();
+    expectWithin(after.duration_s / before.duration_s, durationRatio, 0.1, 0.0,
                  where + "duration ratio");
     for (const RangeCategory c : {RangeCategory::A, RangeCategory::B, RangeCategory::C}) {
-      const auto& category = measured["range"][std::string(categoryName(c))];
-      if (category["before_deg"].get<double>() < 2.0) {
+      const auto i = static_cast<size_t>(c);
+      if (before.range_amplitude_deg[i] < 2.0) {
         continue; // nearly still: no ratio to speak of
       }
-      expectWithin(category["ratio"].get<double>(), askedScale(profile->range, c), 0.1, 0.0,
+      expectWithin(after.range_amplitude_deg[i] / before.range_amplitude_deg[i],
+                   askedScale(profile->range, c), 0.1, 0.0,
                    where + "range " + std::string(categoryName(c)));
     }
     // Gestures stand still: their hips move by a millimetre or less, no bounce to scale.
-    if (measured["range"]["bounce"]["before_m"].get<double>() >= 0.005) {
-      expectWithin(measured["range"]["bounce"]["ratio"].get<double>(), profile->range.bounce_scale,
-                   0.1, 0.0, where + "bounce");
+    if (before.bounce_amplitude_m >= 0.005) {
+      expectWithin(after.bounce_amplitude_m / before.bounce_amplitude_m,
+                   profile->range.bounce_scale, 0.1, 0.0, where + "bounce");
     }
     using enum PostureGroup;
-    expectWithin(measured["posture"]["spine_pitch_deg"]["change"].get<double>(),
+    expectWithin(after.spine_pitch_deg - before.spine_pitch_deg,
                  summedPitch(*profile, {spine, chest}), 0.1, 0.5, where + "spine pitch");
-    expectWithin(measured["posture"]["head_pitch_deg"]["change"].get<double>(),
+    expectWithin(after.head_pitch_deg - before.head_pitch_deg,
                  summedPitch(*profile, {spine, chest, neck, head}), 0.1, 0.5, where + "head pitch");
   }
 }

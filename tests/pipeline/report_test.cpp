@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "emotion/prepared_clip.hpp"
 #include "io/bvh_reader.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "mapping/mapping_json.hpp"
@@ -63,7 +64,8 @@ bool ajvInstalled() {
   ASSERT_TRUE(ajvInstalled()) << "node_modules/ajv is missing: run `npm ci` in "                   \
                               << test::sourceDir() << " to install the report validator"
 
-// A swinging right arm with a 1.2 s period, segmented, with the synthetic mapping.
+// A swinging right arm with a 1.2 s period, segmented, with the synthetic mapping, and a
+// slower, smaller variant of it with its constraint pass.
 struct SyntheticReport {
   test::SyntheticBody body = test::standingBody(30.0, 121);
   Segmentation segmentation;
@@ -75,9 +77,20 @@ struct SyntheticReport {
                         [](double t) { return 0.6 * std::sin(2.0 * test::kPi * t / 1.2) - 0.3; });
     body.clip.name = "swing";
     segmentation = segmentClip(body.clip, body.mapping, {});
-    ordered_json emotions = {{"sad", {{"output", "swing.sad.glb"}}}};
+    Result<PreparedClip> prepared = prepareClip(body.clip, body.mapping, segmentation);
+    EXPECT_TRUE(prepared.ok()) << prepared.error().message();
+    EmotionProfile sad;
+    sad.name = "sad";
+    sad.speed.tempo_factor = 0.8;
+    sad.range.scale_A = 0.7;
+    Result<EmotionResult> variant = applyEmotion(*prepared, sad, {});
+    EXPECT_TRUE(variant.ok()) << variant.error().message();
+    ConstraintResult constraints =
+        applyConstraints(variant->clip, body.clip, variant->warp, body.mapping, segmentation,
+                         {{Role::rightHand, 0.6, true, false}, {Role::head, 0.6, true, false}});
+    ReportEmotion emotion{"sad", "swing.sad.glb", variant->summary, std::move(constraints)};
     report = buildReport("clips/Swing.BVH", mappingToJson(body.mapping, body.clip.skeleton),
-                         {{&body.clip, &segmentation, emotions}});
+                         {{&body.clip, &segmentation, {emotion}}});
   }
 };
 
@@ -142,7 +155,17 @@ TEST(Report, KeysComeInTheDocumentedOrder) {
             (std::vector<std::string>{"side", "start_frame", "end_frame", "start_s", "end_s"}));
   EXPECT_EQ(animation["main_effector"]["role"], "rightHand");
   EXPECT_EQ(animation["main_effector"]["joint"], "Hand_R");
-  EXPECT_EQ(animation["emotions"]["sad"]["output"], "swing.sad.glb");
+  const ordered_json& sad = animation["emotions"]["sad"];
+  EXPECT_EQ(keys(sad),
+            (std::vector<std::string>{"output", "profile", "intensity", "domains", "fps",
+                                      "duration_s", "periods", "measured", "constraints"}));
+  EXPECT_EQ(sad["output"], "swing.sad.glb");
+  EXPECT_EQ(
+      keys(sad["constraints"]),
+      (std::vector<std::string>{"enabled", "blend_frames", "effector_targets", "contact_count",
+                                "mean_drift_cm", "hips_path_m", "contacts"}));
+  EXPECT_TRUE(sad["constraints"]["effector_targets"][0].contains("output_frame"));
+  EXPECT_TRUE(sad["constraints"]["effector_targets"][1].contains("skipped"));
   EXPECT_EQ(animation["frames"], 121);
   EXPECT_EQ(animation["periods"].size(), r.segmentation.periods.size());
 }

@@ -1,0 +1,34 @@
+#pragma once
+// The report's JSON for the typed results of the stages (docs/report.md): one emotion's entry
+// (what the modifier chain did, measured, and what the constraint pass did). Every number the
+// report gives at fixed decimals is rounded here, and only here; formatReport then prints
+// every number to 6 significant digits (pipeline/report.hpp).
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "emotion/measure.hpp"
+#include "modify/chain.hpp"
+#include "modify/constraints.hpp"
+
+namespace emotionize {
+
+// An emotion's entry: "output" (`output`, a file name beside the report), then profile,
+// intensity, domains, fps and duration before/after, periods, measured, and constraints when
+// the pass ran (`constraints` is unset with --no-constraints).
+[[nodiscard]] nlohmann::ordered_json
+emotionToJson(const std::string& output, const EmotionSummary& summary,
+              const std::optional<ConstraintResult>& constraints);
+
+// "measured": {tempo, range, posture}: before, after and their ratio (tempo, range; null over
+// a zero) or difference (posture angles).
+[[nodiscard]] nlohmann::ordered_json measuredToJson(const ClipMeasurements& before,
+                                                    const ClipMeasurements& after);
+
+// "constraints": enabled, then skipped, or blend_frames, effector_targets, contact_count,
+// mean_drift_cm, hips_path_m, contacts.
+[[nodiscard]] nlohmann::ordered_json constraintsToJson(const ConstraintResult& result);
+
+} // namespace emotionize
