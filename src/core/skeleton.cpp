@@ -1,5 +1,6 @@
 #include "core/skeleton.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <unordered_set>
 
@@ -25,6 +26,7 @@ std::vector<int> Skeleton::children(int joint) const {
 }
 
 int Skeleton::add(std::string name, int parent, const Transform& restLocal) {
+  assert(parent >= -1 && parent < size());
   names.push_back(std::move(name));
   parents.push_back(parent);
   rest.push_back(restLocal);

@@ -1,5 +1,6 @@
 #include "modify/range.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -188,6 +189,7 @@ glm::quat scaleRotationAbout(const glm::quat& q, const glm::quat& pivot, double 
 
 void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& segmentation,
                 const RangeSettings& settings) {
+  assert(segmentation.periods.empty() || checkTiling(segmentation, clip.frameCount()).ok());
   if (clip.frameCount() == 0 || segmentation.periods.empty()) {
     return;
   }

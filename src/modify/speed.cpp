@@ -1,6 +1,7 @@
 #include "modify/speed.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "core/pose.hpp"
@@ -77,6 +78,7 @@ std::vector<double> outputTimes(const Clip& clip, const Segmentation& segmentati
 TimeWarp buildTimeWarp(const Clip& clip, const HumanoidMapping& mapping,
                        const Segmentation& segmentation, const SpeedSettings& settings,
                        double output_fps) {
+  assert(checkTiling(segmentation, clip.frameCount()).ok() && output_fps > 0.0);
   TimeWarp warp;
   warp.output_fps = output_fps;
   const int last = clip.frameCount() - 1;
