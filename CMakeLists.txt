@@ -13,6 +13,7 @@ option(EMOTIONIZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(EMOTIONIZE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(EMOTIONIZE_TESTS "Build the test suite" ON)
 option(EMOTIONIZE_BENCH "Build the benchmarks" ON)
+option(EMOTIONIZE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -21,6 +22,9 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(EMOTIONIZE_WERROR)
+  add_compile_options(-Werror)
+endif()
 # GCC 12 takes std::string concatenations inlined at -O3 for overlapping copies (a -Wrestrict
 # false positive, GCC bug 105329, fixed in 13).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -37,15 +41,19 @@ set(EMOTIONIZE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 include(cmake/modules.cmake)
 
 # One static library per src/ folder, in data-flow order; each links the ones it builds on.
+# These lines are the layers: scripts/check-layering reads them.
 emotionize_module(core)
-target_link_libraries(emotionize_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(emotionize_core PUBLIC glm::glm)
 # build_config.hpp: the version and the source tree's emotions/ folder, for the files that
 # need them (not compile definitions on every file, which a new checkout path would rebuild).
 configure_file(cmake/build_config.hpp.in "${PROJECT_BINARY_DIR}/generated/build_config.hpp" @ONLY)
 target_include_directories(emotionize_core PUBLIC "${PROJECT_BINARY_DIR}/generated")
 emotionize_module(io core)
 target_link_libraries(emotionize_io PUBLIC TinyGLTF::TinyGLTF spdlog::spdlog)
+target_link_libraries(emotionize_io PRIVATE nlohmann_json::nlohmann_json)
 emotionize_module(mapping core)
+# The mapping and character files are JSON, and so is everything read or written above them.
+target_link_libraries(emotionize_mapping PUBLIC nlohmann_json::nlohmann_json)
 emotionize_module(segment mapping)
 emotionize_module(emotion segment)
 emotionize_module(modify emotion)
@@ -57,6 +65,7 @@ add_executable(emotionize src/cli/main.cpp)
 file(GLOB EMOTIONIZE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM EMOTIONIZE_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp")
 target_sources(emotionize PRIVATE ${EMOTIONIZE_CLI_SOURCES})
+target_include_directories(emotionize PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src") # cli/, the top
 target_link_libraries(emotionize PRIVATE emotionize_pipeline emotionize_analysis CLI11::CLI11
   spdlog::spdlog)
 

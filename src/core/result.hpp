@@ -20,8 +20,11 @@ struct Error {
 
 template <class T> class [[nodiscard]] Result {
 public:
-  Result(T value) : state_(std::move(value)) {}     // NOLINT: implicit by design
-  Result(Error error) : state_(std::move(error)) {} // NOLINT: implicit by design
+  // Implicit by design, so a function returns a value or an Error as it is.
+  // NOLINTNEXTLINE(google-explicit-constructor)
+  Result(T value) : state_(std::move(value)) {}
+  // NOLINTNEXTLINE(google-explicit-constructor)
+  Result(Error error) : state_(std::move(error)) {}
 
   [[nodiscard]] bool ok() const { return state_.index() == 0; }
   explicit operator bool() const { return ok(); }
@@ -56,7 +59,8 @@ private:
 class [[nodiscard]] Status {
 public:
   Status() = default;
-  Status(Error error) : error_(std::move(error)), failed_(true) {} // NOLINT: implicit by design
+  // NOLINTNEXTLINE(google-explicit-constructor): implicit by design, as Result's
+  Status(Error error) : error_(std::move(error)), failed_(true) {}
 
   [[nodiscard]] bool ok() const { return !failed_; }
   explicit operator bool() const { return ok(); }

@@ -1,0 +1,80 @@
+// The layering check (scripts/check-layering, run by .ci/run): passes on this checkout and
+// fails, naming the file, the line and the header, on a deliberately upward include in a copy.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "cli/cli_run.hpp"
+#include "support/test_paths.hpp"
+
+namespace emotionize {
+namespace {
+
+namespace fs = std::filesystem;
+using test::quoted;
+
+struct Checked {
+  int exit_code = -1;
+  std::string output;
+};
+
+Checked checkLayering(const fs::path& root) {
+  const std::string command =
+      quoted(test::sourceDir() / "scripts/check-layering") + " " + quoted(root) + " 2>&1";
+  Checked checked;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    return checked;
+  }
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) {
+    checked.output += buffer;
+  }
+  const int status = pclose(pipe);
+  checked.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return checked;
+}
+
+class Layering : public test::ScratchTest {};
+
+TEST_F(Layering, ThisCheckoutHasNoUpwardInclude) {
+  const Checked checked = checkLayering(test::sourceDir());
+  EXPECT_EQ(checked.exit_code, 0) << checked.output;
+  EXPECT_NE(checked.output.find("no upward include"), std::string::npos) << checked.output;
+}
+
+TEST_F(Layering, AnUpwardIncludeFailsNamingFileLineAndHeader) {
+  // A copy of the layers and the sources, with core including the report (pipeline).
+  fs::copy_file(test::sourceDir() / "CMakeLists.txt", scratch_ / "CMakeLists.txt");
+  fs::copy(test::sourceDir() / "src", scratch_ / "src", fs::copy_options::recursive);
+  EXPECT_EQ(checkLayering(scratch_).exit_code, 0) << "the copy itself is clean";
+  const fs::path clip = scratch_ / "src/core/clip.hpp";
+  int lines = 0;
+  {
+    std::ifstream in(clip);
+    for (std::string line; std::getline(in, line);) {
+      ++lines;
+    }
+  }
+  std::ofstream(clip, std::ios::app) << "#include \"pipeline/report.hpp\"\n";
+  // Downward and library includes stay allowed.
+  std::ofstream(scratch_ / "src/modify/extra.cpp")
+      << "#include <vector>\n#include \"core/clip.hpp\"\n#include \"segment/segmentation.hpp\"\n";
+
+  const Checked checked = checkLayering(scratch_);
+  EXPECT_EQ(checked.exit_code, 1) << checked.output;
+  EXPECT_NE(checked.output.find("src/core/clip.hpp:" + std::to_string(lines + 1) +
+                                ": core includes \"pipeline/report.hpp\""),
+            std::string::npos)
+      << checked.output;
+  EXPECT_EQ(checked.output.find("extra.cpp"), std::string::npos) << checked.output;
+}
+
+} // namespace
+} // namespace emotionize
