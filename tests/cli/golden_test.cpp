@@ -1,18 +1,23 @@
-// Golden-file regression: for each sample in samples/ and each shipped emotion, the report and a
-// digest of sampled joint transforms of the variant are compared with tests/golden/.
+// Golden-file regression: for each sample in samples/ and each profile of tests/golden/profiles/
+// (the shipped profiles frozen, so that refitting those with scripts/calibrate does not move the
+// golden files: only an algorithm change does), the report and a digest of sampled joint
+// transforms of the variant are compared with tests/golden/.
 //
 // Tolerances (not bytes, so harmless floating-point noise across compilers passes):
 // - digest: joint translations within 1e-4 m, rotation quaternion components within 1e-4
 //   (about 0.01 degrees); fps and frame counts exact; joint and clip names exact.
 // - report: numbers within 1e-4 absolute + 1e-4 relative; strings, keys (and their order),
 //   booleans and array lengths exact. Paths that depend on the checkout's place are written as
-//   "<samples>/walk.bvh" and "<emotions>/sad.json" (outputs are already named relative to the
+//   "<samples>/walk.bvh" and "<profiles>/sad.json" (outputs are already named relative to the
 //   report).
 // After an intended change, scripts/update-golden rewrites the files (this test with
-// EMOTIONIZE_UPDATE_GOLDEN=1); they are pretty JSON with one value per line, so the diff shows
+// EMOTIONIZE_UPDATE_GOLDEN=1) and prints, per file, how many values changed and the largest
+// change with its JSON path; they are pretty JSON with one value per line, so the diff shows
 // what moved.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +30,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_run.hpp"
-#include "emotion/library.hpp"
 #include "io/motion_reader.hpp"
 #include "support/test_paths.hpp"
 
@@ -44,6 +48,10 @@ bool updating() {
 
 fs::path goldenDir() {
   return sourceDir() / "tests/golden";
+}
+
+fs::path profilesDir() {
+  return goldenDir() / "profiles";
 }
 
 double rounded(double value) {
@@ -151,10 +159,71 @@ void compare(const Json& actual, const Json& expected, double absolute, double r
   }
 }
 
+// What an update changes in one file: values that differ, and the largest numeric change.
+struct Changes {
+  int values = 0;
+  double largest = 0.0;
+  std::string largest_at;
+  std::string first_other; // the first change that is not a number's (a key, a string, a size)
+};
+
+void collectChanges(const Json& actual, const Json& expected, const std::string& path,
+                    Changes& changes) {
+  if (expected.is_number() && actual.is_number()) {
+    const double change = std::abs(actual.get<double>() - expected.get<double>());
+    if (change > 0.0) {
+      ++changes.values;
+      if (change > changes.largest) {
+        changes.largest = change;
+        changes.largest_at = path;
+      }
+    }
+    return;
+  }
+  const bool sameShape = actual.type() == expected.type() && actual.size() == expected.size();
+  if (sameShape && expected.is_object()) {
+    for (auto a = actual.begin(), e = expected.begin(); e != expected.end(); ++a, ++e) {
+      if (a.key() != e.key()) {
+        ++changes.values;
+        changes.first_other =
+            changes.first_other.empty() ? path + "/" + e.key() : changes.first_other;
+        return;
+      }
+      collectChanges(a.value(), e.value(), path + "/" + e.key(), changes);
+    }
+  } else if (sameShape && expected.is_array()) {
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      collectChanges(actual[i], expected[i], path + "/" + std::to_string(i), changes);
+    }
+  } else if (actual != expected) {
+    ++changes.values;
+    changes.first_other = changes.first_other.empty() ? path : changes.first_other;
+  }
+}
+
+// One line per rewritten file, for scripts/update-golden's review.
+void printChanges(const fs::path& golden, const Json& actual) {
+  if (!fs::exists(golden)) {
+    std::printf("update-golden: %s: new\n", golden.filename().c_str());
+    return;
+  }
+  Changes changes;
+  collectChanges(actual, Json::parse(readText(golden)), "", changes);
+  std::printf("update-golden: %s: %d values changed", golden.filename().c_str(), changes.values);
+  if (changes.largest > 0.0) {
+    std::printf(", largest numeric change %.6g at %s", changes.largest, changes.largest_at.c_str());
+  }
+  if (!changes.first_other.empty()) {
+    std::printf(", other changes from %s", changes.first_other.c_str());
+  }
+  std::printf("\n");
+}
+
 void checkGolden(const Json& actual, const std::string& name, double absolute, double relative) {
   const fs::path golden = goldenDir() / name;
   if (updating()) {
     fs::create_directories(goldenDir());
+    printChanges(golden, actual);
     std::ofstream(golden) << actual.dump(2) << "\n";
     return;
   }
@@ -172,12 +241,18 @@ void checkGolden(const Json& actual, const std::string& name, double absolute, d
 
 class GoldenTest : public ScratchTest {};
 
-TEST_F(GoldenTest, EverySampleWithEveryShippedEmotion) {
+TEST_F(GoldenTest, EverySampleWithEveryGoldenProfile) {
   std::vector<std::string> emotions;
   std::string emotionList;
-  for (const ShippedEmotion& emotion : listShippedEmotions()) {
-    emotions.push_back(emotion.name);
-    emotionList += (emotionList.empty() ? "" : ",") + emotion.name;
+  for (const auto& entry : fs::directory_iterator(profilesDir())) {
+    if (entry.path().extension() == ".json") {
+      emotions.push_back(entry.path().stem().string());
+    }
+  }
+  std::sort(emotions.begin(), emotions.end());
+  for (const std::string& emotion : emotions) {
+    emotionList +=
+        (emotionList.empty() ? "" : ",") + (profilesDir() / (emotion + ".json")).string();
   }
   ASSERT_GE(emotions.size(), 4U);
   std::vector<fs::path> samples;
@@ -192,7 +267,7 @@ TEST_F(GoldenTest, EverySampleWithEveryShippedEmotion) {
 
   const fs::path out = scratch_ / "out";
   const CliResult result = run(quoted(sourceDir() / "samples") + " --jobs 1 --emotion " +
-                               emotionList + " -o " + quoted(out));
+                               quoted(fs::path(emotionList)) + " -o " + quoted(out));
   ASSERT_EQ(result.exit_code, 0) << result.err;
 
   for (const fs::path& sample : samples) {
@@ -202,7 +277,7 @@ TEST_F(GoldenTest, EverySampleWithEveryShippedEmotion) {
     // Paths that depend on where the checkout and the test's folder are.
     relativizePaths(report, {{(sourceDir() / "samples").string(), "<samples>"},
                              {out.string(), "<out>"},
-                             {(sourceDir() / "emotions").string(), "<emotions>"}});
+                             {profilesDir().string(), "<profiles>"}});
     checkGolden(report, stem + ".report.json", 1e-4, 1e-4);
     for (const std::string& emotion : emotions) {
       const std::string extension = sample.extension() == ".gltf" ? "gltf" : "glb";
