@@ -81,10 +81,10 @@ struct ConstraintResult {
 // Blend time on each side of a hold; "a few frames" at any frame rate (3 at 30 fps).
 inline constexpr double kConstraintBlendSeconds = 0.1;
 
-[[nodiscard]] ConstraintResult applyConstraints(Clip& output, const Clip& source,
-                                                const TimeWarp& warp,
-                                                const HumanoidMapping& mapping,
-                                                const Segmentation& segmentation,
-                                                const std::vector<EffectorTarget>& targets);
+// Changes `output` in place; the result says what it did (a caller after the held clip alone
+// may ignore it).
+ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWarp& warp,
+                                  const HumanoidMapping& mapping, const Segmentation& segmentation,
+                                  const std::vector<EffectorTarget>& targets);
 
 } // namespace emotionize

@@ -44,7 +44,7 @@ struct ReportEmotion {
 struct ReportAnimation {
   const Clip* clip = nullptr;
   const Segmentation* segmentation = nullptr;
-  std::vector<ReportEmotion> emotions;
+  std::vector<ReportEmotion> emotions = {};
 };
 
 // `mapping` is the mapping section (mappingToJson); animations without a clip or a

@@ -1,16 +1,14 @@
 // The layering check (scripts/check-layering, run by .ci/run): passes on this checkout and
 // fails, naming the file, the line and the header, on a deliberately upward include in a copy.
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include "cli/cli_run.hpp"
+#include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 
 namespace emotionize {
@@ -19,32 +17,15 @@ namespace {
 namespace fs = std::filesystem;
 using test::quoted;
 
-struct Checked {
-  int exit_code = -1;
-  std::string output;
-};
-
-Checked checkLayering(const fs::path& root) {
-  const std::string command =
-      quoted(test::sourceDir() / "scripts/check-layering") + " " + quoted(root) + " 2>&1";
-  Checked checked;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) {
-    return checked;
-  }
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) {
-    checked.output += buffer;
-  }
-  const int status = pclose(pipe);
-  checked.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return checked;
+test::CommandResult checkLayering(const fs::path& root) {
+  return test::runCommand(quoted(test::sourceDir() / "scripts/check-layering") + " " +
+                          quoted(root));
 }
 
 class Layering : public test::ScratchTest {};
 
 TEST_F(Layering, ThisCheckoutHasNoUpwardInclude) {
-  const Checked checked = checkLayering(test::sourceDir());
+  const test::CommandResult checked = checkLayering(test::sourceDir());
   EXPECT_EQ(checked.exit_code, 0) << checked.output;
   EXPECT_NE(checked.output.find("no upward include"), std::string::npos) << checked.output;
 }
@@ -67,7 +48,7 @@ TEST_F(Layering, AnUpwardIncludeFailsNamingFileLineAndHeader) {
   std::ofstream(scratch_ / "src/modify/extra.cpp")
       << "#include <vector>\n#include \"core/clip.hpp\"\n#include \"segment/segmentation.hpp\"\n";
 
-  const Checked checked = checkLayering(scratch_);
+  const test::CommandResult checked = checkLayering(scratch_);
   EXPECT_EQ(checked.exit_code, 1) << checked.output;
   EXPECT_NE(checked.output.find("src/core/clip.hpp:" + std::to_string(lines + 1) +
                                 ": core includes \"pipeline/report.hpp\""),

@@ -1,7 +1,6 @@
 // The report document: schema validity (ajv via scripts/validate-report.mjs), key order and
 // byte-stable formatting.
 
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +19,7 @@
 #include "pipeline/report.hpp"
 #include "segment/segmenter.hpp"
 #include "segment/synthetic_body.hpp"
+#include "support/run_command.hpp"
 #include "support/test_paths.hpp"
 
 namespace emotionize {
@@ -28,32 +28,14 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) {
-    return result;
-  }
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    result.output += buffer.data();
-  }
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using test::CommandResult;
 
 // Writes `text` to a fresh file in the test's temporary folder and validates it with ajv.
 CommandResult validate(const std::string& text, const std::string& name) {
   const fs::path file = fs::path(::testing::TempDir()) / name;
   std::ofstream(file) << text;
   const fs::path script = test::sourceDir() / "scripts" / "validate-report.mjs";
-  return run("node '" + script.string() + "' '" + file.string() + "'");
+  return test::runCommand("node '" + script.string() + "' '" + file.string() + "'");
 }
 
 bool ajvInstalled() {
