@@ -1,5 +1,7 @@
 #include "quality/limits.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <string>
 
 namespace emotionize {
@@ -11,6 +13,13 @@ std::string sideFootName(Side side) {
 
 std::string sideKneeName(Side side) {
   return side == Side::left ? "leftLowerLeg" : "rightLowerLeg";
+}
+
+// printf-style text of at most a line.
+template <typename... Args> std::string formatted(const char* format, Args... args) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, args...);
+  return text;
 }
 
 } // namespace
@@ -56,8 +65,9 @@ std::vector<QualityBreach> qualityBreaches(const MotionQuality& q) {
         kMaxHingeBeyond_deg);
   }
   for (const KneeSwivel& k : q.knees) {
+    // A source that itself turns faster (a pirouette, a rig keyed coarsely) sets its own limit.
     add(QualityCheck::knee_turn, sideKneeName(k.side), k.output_time_s, k.output_max_turn_deg,
-        kMaxKneeTurn_deg);
+        std::max(kMaxKneeTurn_deg, k.source_max_turn_deg));
   }
   add(QualityCheck::penetration, std::string(roleName(q.penetration.role)), q.penetration.time_s,
       q.penetration.depth_m, kMaxPenetration_m);
@@ -71,6 +81,45 @@ std::vector<QualityBreach> qualityBreaches(const MotionQuality& q) {
         q.output_seam.end_time_s, q.output_seam.seam_m - q.source_seam.seam_m, kMaxSeamExcess_m);
   }
   return out;
+}
+
+std::string describeBreach(const QualityBreach& b) {
+  const double v = b.value;
+  const double l = b.limit;
+  std::string what;
+  switch (b.check) {
+  case QualityCheck::angular_speed:
+    what = formatted("peak angular speed %.3gx the source's (limit %.3gx)", v, l);
+    break;
+  case QualityCheck::angular_acceleration:
+    what = formatted("peak angular acceleration %.3gx the source's (limit %.3gx)", v, l);
+    break;
+  case QualityCheck::hips_speed:
+    what = formatted("peak horizontal speed %.3gx the source's (limit %.3gx)", v, l);
+    break;
+  case QualityCheck::hinge:
+    what = formatted("%.3g deg past straight and the source's extreme (limit %.3g)", v, l);
+    break;
+  case QualityCheck::knee_turn:
+    what = formatted("knee direction turns %.3g deg in 1/30 s (limit %.3g)", v, l);
+    break;
+  case QualityCheck::penetration:
+    what = formatted("%.3g cm below the source's floor (limit %.3g)", 100.0 * v, 100.0 * l);
+    break;
+  case QualityCheck::slide:
+    what = formatted("planted foot slides %.3g cm more than the source's (limit %.3g)", 100.0 * v,
+                     100.0 * l);
+    break;
+  case QualityCheck::rate_jump:
+    what = formatted("time warp rate jumps by %.3g in one frame (limit %.3g)", v, l);
+    break;
+  case QualityCheck::loop_seam:
+    what =
+        formatted("loop seam %.3g cm larger than the source's (limit %.3g)", 100.0 * v, 100.0 * l);
+    break;
+  }
+  return (b.joint.empty() ? std::string() : b.joint + ": ") + what +
+         formatted(" at %.3f s", b.time_s);
 }
 
 } // namespace emotionize

@@ -22,7 +22,7 @@ inline constexpr double kMaxRelativeAngularSpeed = 2.0;
 inline constexpr double kMaxRelativeAngularAcceleration = 3.0;
 inline constexpr double kMaxRelativeHipsSpeed = 1.5;
 inline constexpr double kMaxHingeBeyond_deg = 5.0;
-inline constexpr double kMaxKneeTurn_deg = 20.0; // per 1/30 s
+inline constexpr double kMaxKneeTurn_deg = 20.0; // per 1/30 s, or the source's own largest
 inline constexpr double kMaxPenetration_m = 0.01;
 inline constexpr double kMaxSlideExcess_m = 0.005; // beyond the time-warped source's slide
 inline constexpr double kMaxRateJump = 0.2;        // rate change per output frame
@@ -53,5 +53,8 @@ struct QualityBreach {
 
 // Every check beyond its limit, in the order of QualityCheck, joints in Role order.
 [[nodiscard]] std::vector<QualityBreach> qualityBreaches(const MotionQuality& quality);
+
+// One line for a log: "rightUpperLeg: peak angular speed 6.1x the source's (limit 2x) at 2.37 s".
+[[nodiscard]] std::string describeBreach(const QualityBreach& breach);
 
 } // namespace emotionize

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -176,6 +177,21 @@ TEST(MotionQuality, AStraightLegSpinningAboutItsAxisIsAKneeTurn) {
   EXPECT_FALSE(breached(q, QualityCheck::knee_turn, "rightLowerLeg")) << describe(q);
 }
 
+// A source that spins its own leg sets the limit: the same spin in the output is no breach.
+TEST(MotionQuality, AKneeTurnTheSourceHasIsNoBreach) {
+  SyntheticHumanoid h = syntheticHumanoid();
+  const int thigh = h.mapping.joint(Role::leftUpperLeg);
+  for (int k = 30; k < 37; ++k) {
+    const auto degrees = 45.0F * static_cast<float>(std::min(k - 29, 37 - k));
+    h.clip.local(k, thigh).rotation =
+        h.clip.local(k, thigh).rotation * glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0));
+  }
+  h.clip.makeHemisphereContinuous();
+  const MotionQuality q = measure(h, h.clip, identityWarp(h.clip));
+  EXPECT_GT(q.knees[0].source_max_turn_deg, 40.0);
+  EXPECT_FALSE(breached(q, QualityCheck::knee_turn, "*")) << describe(q);
+}
+
 // The knee's shin kicked forward (past straight) by 15 degrees and the elbow's forearm bent
 // back by 15: both beyond straight by 15; a knee bent further the normal way is not.
 TEST(MotionQuality, HingesPastStraightAreHyperextension) {
@@ -290,19 +306,39 @@ TEST(LoopSeam, ACycleLoopsWithOrWithoutItsRepeatedLastFrameAndRootTravel) {
   const SyntheticHumanoid h = walkingHumanoid(); // 1.2 m of root travel over the clip
   const LoopSeam closed = measureLoopSeam(h.clip, h.mapping);
   EXPECT_TRUE(closed.loops);
+  EXPECT_FALSE(closed.open);
   EXPECT_LT(closed.seam_m, 1e-4);
-  // Frames 0..59: the last frame is the one before the first.
+  // The cycle from frame 8 (mid-swing) on, ending on frame 7: the last frame is the one before
+  // the first, 7 cm of toe travel away from it; the extrapolated next pose is the first.
   Clip open = h.clip;
-  open.frames.resize(static_cast<size_t>(60 * open.jointCount()));
+  const auto joints = static_cast<size_t>(h.clip.jointCount());
+  open.frames.clear();
+  for (const auto& [from, to] : {std::pair{8, 60}, std::pair{1, 7}}) {
+    open.frames.insert(open.frames.end(), h.clip.frames.begin() + from * joints,
+                       h.clip.frames.begin() + (to + 1) * joints);
+  }
   const LoopSeam openSeam = measureLoopSeam(open, h.mapping);
   EXPECT_TRUE(openSeam.loops);
-  EXPECT_GT(openSeam.seam_m, 1e-3);
+  EXPECT_TRUE(openSeam.open);
+  EXPECT_LT(openSeam.seam_m, 0.01); // the curvature of one frame
   // Frames 0..44: three quarters of a cycle, the arm at the other extreme.
   Clip cut = h.clip;
   cut.frames.resize(static_cast<size_t>(46 * cut.jointCount()));
   const LoopSeam cutSeam = measureLoopSeam(cut, h.mapping);
   EXPECT_FALSE(cutSeam.loops);
   EXPECT_GT(cutSeam.seam_m, 0.1);
+}
+
+// A clip whose last frame jumps is not an open loop: the extrapolated pose jumps further.
+TEST(LoopSeam, ALastFrameThatJumpsIsNoLoop) {
+  SyntheticHumanoid h = walkingHumanoid();
+  const int thigh = h.mapping.joint(Role::leftUpperLeg);
+  h.clip.local(60, thigh).rotation = aboutX(-50.0F); // the source has -20 there
+  h.clip.makeHemisphereContinuous();
+  const LoopSeam seam = measureLoopSeam(h.clip, h.mapping);
+  EXPECT_FALSE(seam.loops);
+  EXPECT_EQ(seam.worst_role, Role::leftToes);
+  EXPECT_GT(seam.seam_m, 0.2);
 }
 
 // A joint that hardly moves in the source is judged against the floor (30 deg/s), not against
