@@ -25,5 +25,7 @@ Subcommand addMapCommand(CLI::App& app);
 Subcommand addSegmentCommand(CLI::App& app);
 // emotionize analyze --neutral N --emotional E : measures paired takes, writes a profile.
 Subcommand addAnalyzeCommand(CLI::App& app);
+// emotionize tracks INPUT : the mapped joints' model-space positions per frame, as CSV.
+Subcommand addTracksCommand(CLI::App& app);
 
 } // namespace emotionize

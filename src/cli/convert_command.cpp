@@ -86,6 +86,10 @@ CommandAction addConvertCommand(CLI::App& app) {
                  "character file: mapping and per-animation settings (JSON)");
   app.add_flag("!--no-constraints", o.constraints,
                "do not keep planted feet and effector targets in place");
+  app.add_flag("--quality-errors", o.quality_errors,
+               "make motion-quality breaches (lurches, leg spins, knees past straight, feet "
+               "through the floor or sliding, broken loops) errors: the input fails (exit 2) and "
+               "nothing of it is written; by default they are warnings");
   app.add_option("-j,--jobs", o.jobs, "files processed in parallel (default: number of cores)");
   app.add_option("--shard", o.shard,
                  "process only slice K of N of the sorted input list (for job arrays)");

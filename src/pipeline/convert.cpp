@@ -105,6 +105,7 @@ Status checkScalars(const ConvertOptions& options, ConvertPlan& plan) {
   }
   plan.body_mesh = options.body_mesh;
   plan.constraints = options.constraints;
+  plan.quality_errors = options.quality_errors;
   plan.dry_run = options.dry_run;
   return checkNamePattern(options.name_pattern);
 }

@@ -27,6 +27,7 @@ struct ConvertOptions {
   std::string map_file;            // role -> joint JSON
   std::string character_file;      // mapping + per-animation settings
   bool constraints = true;         // foot contacts and effector targets
+  bool quality_errors = false;     // a motion-quality breach fails the input (else a warning)
   int jobs = 0;                    // 0 = number of cores
   std::string shard;               // "K/N", empty = everything
   bool dry_run = false;            // do all the work except writing

@@ -30,6 +30,7 @@ struct ConvertPlan {
   std::optional<GltfContainer> container; // unset = same as the input (BVH -> glb)
   bool body_mesh = true;
   bool constraints = true;
+  bool quality_errors = false; // a motion-quality breach (quality/limits.hpp) fails the input
   bool dry_run = false;
 };
 

@@ -13,7 +13,10 @@
 #include "mapping/mapping_json.hpp"
 #include "modify/constraints.hpp"
 #include "pipeline/interrupt.hpp"
+#include "pipeline/quality_json.hpp"
 #include "pipeline/report.hpp"
+#include "quality/limits.hpp"
+#include "quality/motion_quality.hpp"
 #include "segment/segmenter.hpp"
 
 namespace emotionize {
@@ -77,6 +80,29 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
   return work;
 }
 
+// The motion quality of one variant into its report section; breaches are warnings, or with
+// --quality-errors the error that fails the input.
+Status checkQuality(const EmotionResult& result, const AnimationWork& animation,
+                    const std::string& where, bool breachesAreErrors,
+                    nlohmann::ordered_json& section) {
+  const MotionQuality quality = measureMotionQuality(*animation.clip, result.clip, result.warp,
+                                                     animation.mapping, animation.segmentation);
+  section["quality"] = qualityToJson(quality);
+  const std::vector<QualityBreach> breaches = qualityBreaches(quality);
+  if (breaches.empty()) {
+    return {};
+  }
+  std::string list;
+  for (const QualityBreach& breach : breaches) {
+    list += (list.empty() ? "" : "; ") + describeBreach(breach);
+  }
+  if (breachesAreErrors) {
+    return Error{where, "motion quality (--quality-errors): " + list};
+  }
+  spdlog::warn("{}: motion quality: {}", where, list);
+  return {};
+}
+
 // The variant of every animation for one emotion; its report section goes into `sections`.
 Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
                                      const EmotionChoice& emotion, const fs::path& output,
@@ -106,6 +132,11 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
       section["constraints"] = applyConstraints(result->clip, *work[a].clip, result->warp,
                                                 work[a].mapping, work[a].segmentation, targets)
                                    .report;
+    }
+    const std::string where = output.string() + ": " + animation.clip->name;
+    if (Status checked = checkQuality(*result, animation, where, plan.quality_errors, section);
+        !checked) {
+      return checked.error();
     }
     sections[a].emotions[emotion.name] = std::move(section);
     clips.push_back(std::move(result->clip));

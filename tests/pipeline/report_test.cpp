@@ -16,6 +16,8 @@
 #include "io/bvh_reader.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "mapping/mapping_json.hpp"
+#include "modify/synthetic_humanoid.hpp"
+#include "pipeline/quality_json.hpp"
 #include "pipeline/report.hpp"
 #include "segment/segmenter.hpp"
 #include "segment/synthetic_body.hpp"
@@ -197,6 +199,33 @@ TEST(Report, PeriodTimesFollowTheClipsTimeBase) {
   EXPECT_DOUBLE_EQ(period["start_s"].get<double>(),
                    1.5 + r.segmentation.periods[1].start_frame / 30.0);
   EXPECT_EQ(report["input"]["format"], "glb");
+}
+
+// A quality section (pipeline/quality_json.hpp) of a variant with a knee past straight: its
+// numbers and breach validate against the schema's #/$defs/quality; a misspelt check does not.
+TEST(Report, QualitySectionValidatesAgainstTheSchema) {
+  EMOTIONIZE_REQUIRE_AJV();
+  const test::SyntheticHumanoid h = test::syntheticHumanoid();
+  Clip output = h.clip;
+  output.local(20, h.mapping.joint(Role::leftLowerLeg)).rotation = test::aboutX(-15.0F);
+  output.makeHemisphereContinuous();
+  const MotionQuality quality = measureMotionQuality(h.clip, output, {}, h.mapping, h.segmentation);
+  SyntheticReport r;
+  ordered_json& sad = r.report["animations"][0]["emotions"]["sad"];
+  sad["quality"] = qualityToJson(quality);
+  EXPECT_EQ(keys(sad["quality"]),
+            (std::vector<std::string>{"breaches", "joints", "hips_horizontal_speed", "hinges",
+                                      "knee_turn", "penetration", "slide", "warp_rate", "loop"}));
+  ASSERT_FALSE(sad["quality"]["breaches"].empty());
+  EXPECT_EQ(sad["quality"]["breaches"][0]["check"], "angular_speed");
+  EXPECT_NEAR(sad["quality"]["hinges"]["leftLowerLeg"]["beyond_deg"].get<double>(), 15.0, 0.1);
+  const CommandResult valid = validate(formatReport(r.report), "quality.report.json");
+  EXPECT_EQ(valid.exit_code, 0) << valid.output;
+  sad["quality"]["breaches"][0]["check"] = "lurch";
+  const CommandResult invalid = validate(formatReport(r.report), "bad-quality.report.json");
+  EXPECT_EQ(invalid.exit_code, 1) << invalid.output;
+  EXPECT_NE(invalid.output.find("/emotions/sad/quality/breaches/0/check"), std::string::npos)
+      << invalid.output;
 }
 
 } // namespace
