@@ -14,6 +14,8 @@
 #include "modify/constraints.hpp"
 #include "pipeline/interrupt.hpp"
 #include "pipeline/report.hpp"
+#include "quality/limits.hpp"
+#include "quality/motion_quality.hpp"
 #include "segment/segment_settings.hpp"
 
 namespace emotionize {
@@ -52,6 +54,27 @@ Result<AnimationWork> prepareAnimation(Clip clip, const fs::path& input, const C
   return AnimationWork{std::move(prepared.value()), std::move(settings)};
 }
 
+// The motion quality of one variant, for its report entry; breaches are warnings, or with
+// --quality-errors the error that fails the input.
+Result<MotionQuality> checkQuality(const EmotionResult& result, const PreparedClip& prepared,
+                                   const std::string& where, bool breachesAreErrors) {
+  MotionQuality quality = measureMotionQuality(prepared.clip(), result.clip, result.warp,
+                                               prepared.mapping(), prepared.segmentation());
+  const std::vector<QualityBreach> breaches = qualityBreaches(quality);
+  if (breaches.empty()) {
+    return quality;
+  }
+  std::string list;
+  for (const QualityBreach& breach : breaches) {
+    list += (list.empty() ? "" : "; ") + describeBreach(breach);
+  }
+  if (breachesAreErrors) {
+    return Error{where, "motion quality (--quality-errors): " + list};
+  }
+  spdlog::warn("{}: motion quality: {}", where, list);
+  return quality;
+}
+
 // The variant of every animation for one emotion; its report entries go into `sections`.
 Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
                                      const EmotionChoice& emotion, const fs::path& output,
@@ -71,6 +94,13 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
           applyConstraints(result->clip, prepared.clip(), result->warp, prepared.mapping(),
                            prepared.segmentation(), work[a].settings.effector_targets);
     }
+    Result<MotionQuality> quality =
+        checkQuality(*result, prepared, output.string() + ": " + prepared.clip().name,
+                     plan.quality_errors);
+    if (!quality) {
+      return quality.error();
+    }
+    entry.quality = std::move(quality.value());
     sections[a].emotions.push_back(std::move(entry));
     clips.push_back(std::move(result->clip));
   }

@@ -27,6 +27,7 @@
 #include "core/clip.hpp"
 #include "modify/chain.hpp"
 #include "modify/constraints.hpp"
+#include "quality/motion_quality.hpp"
 #include "segment/segmentation.hpp"
 
 namespace emotionize {
@@ -39,6 +40,7 @@ struct ReportEmotion {
   std::string output; // the variant's file name (beside the report, so both can move)
   EmotionSummary summary;
   std::optional<ConstraintResult> constraints; // unset when the pass was not asked for
+  std::optional<MotionQuality> quality;        // quality/motion_quality.hpp
 };
 
 struct ReportAnimation {

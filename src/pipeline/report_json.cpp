@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "pipeline/quality_json.hpp"
 #include "segment/segmentation_json.hpp"
 
 namespace emotionize {
@@ -135,7 +136,8 @@ ordered_json constraintsToJson(const ConstraintResult& result) {
 }
 
 ordered_json emotionToJson(const std::string& output, const EmotionSummary& summary,
-                           const std::optional<ConstraintResult>& constraints) {
+                           const std::optional<ConstraintResult>& constraints,
+                           const std::optional<MotionQuality>& quality) {
   ordered_json json;
   json["output"] = output;
   json["profile"] = {{"name", summary.profile_name},
@@ -154,6 +156,9 @@ ordered_json emotionToJson(const std::string& output, const EmotionSummary& summ
   json["measured"] = measuredToJson(summary.measured_before, summary.measured_after);
   if (constraints) {
     json["constraints"] = constraintsToJson(*constraints);
+  }
+  if (quality) {
+    json["quality"] = qualityToJson(*quality);
   }
   return json;
 }

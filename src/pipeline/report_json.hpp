@@ -12,15 +12,18 @@
 #include "emotion/measure.hpp"
 #include "modify/chain.hpp"
 #include "modify/constraints.hpp"
+#include "quality/motion_quality.hpp"
 
 namespace emotionize {
 
 // An emotion's entry: "output" (`output`, a file name beside the report), then profile,
 // intensity, domains, fps and duration before/after, periods, measured, and constraints when
-// the pass ran (`constraints` is unset with --no-constraints).
+// the pass ran (`constraints` is unset with --no-constraints), then quality when measured
+// (pipeline/quality_json.hpp).
 [[nodiscard]] nlohmann::ordered_json
 emotionToJson(const std::string& output, const EmotionSummary& summary,
-              const std::optional<ConstraintResult>& constraints);
+              const std::optional<ConstraintResult>& constraints,
+              const std::optional<MotionQuality>& quality);
 
 // "measured": {tempo, range, posture}: before, after and their ratio (tempo, range; null over
 // a zero) or difference (posture angles).
