@@ -211,7 +211,7 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
   // where the source has it, so holding it could only add the IK's rounding and bend the legs
   // the source holds straight. The report then measures the unchanged clip.
   if (!showsSourceUnchanged(output, source, usedWarp)) {
-    lockFeet(output, source, warped, mapping, legs, locked, blendFrames);
+    lockFeet(output, source, warped, mapping, legs, locked, blendFrames, segmentation.loops);
   }
   report["blend_frames"] = blendFrames;
   report["effector_targets"] =

@@ -169,7 +169,7 @@ std::vector<LockedContact> planContacts(const Segmentation& segmentation,
 
 void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
               const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
-              const std::vector<LockedContact>& locked, int blend_frames) {
+              const std::vector<LockedContact>& locked, int blend_frames, bool loop) {
   const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
   const std::vector<Floors> floors = sourceFloors(source, warped, legs, up);
@@ -189,6 +189,12 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
         continue;
       }
       weight[c.leg] = std::max(weight[c.leg], holdWeight(k, c.output, blend_frames));
+      if (loop) {
+        // The last output frame is the first: a hold near one end reaches round the seam.
+        const int cycle = output.frameCount() - 1;
+        weight[c.leg] = std::max({weight[c.leg], holdWeight(k + cycle, c.output, blend_frames),
+                                  holdWeight(k - cycle, c.output, blend_frames)});
+      }
     }
 
     float drop = 0.0F;

@@ -51,9 +51,12 @@ struct LockedContact {
                                                       const Clip& source, const TimeWarp& warp);
 
 // Runs the pass over `output` in place (it must be hemisphere-continuous, as a valid Clip is;
-// only the legs' tracks are re-aligned afterwards), holding the contacts of `locked`.
+// only the legs' tracks are re-aligned afterwards), holding the contacts of `locked`. For a
+// `loop` (the output's first and last frames show the same instant of the
+// cycle; Segmentation::loops) the holds wrap round the seam, so both ends are held alike and the
+// output's seam is the source's.
 void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
               const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
-              const std::vector<LockedContact>& locked, int blend_frames);
+              const std::vector<LockedContact>& locked, int blend_frames, bool loop);
 
 } // namespace emotionize

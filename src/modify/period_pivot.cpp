@@ -7,9 +7,6 @@
 namespace emotionize {
 namespace {
 
-// The most of a period one cross-fade may cover, as a share of its length.
-constexpr double kFadeShare = 0.1;
-
 float smoothstep(double t) {
   const double c = std::clamp(t, 0.0, 1.0);
   return static_cast<float>(c * c * (3.0 - 2.0 * c));
@@ -43,7 +40,8 @@ void fade(std::vector<PivotBlend>& blend, int a, int b, double centre, double ha
 } // namespace
 
 std::vector<PivotBlend> periodPivotBlend(const std::vector<Period>& periods, int frameCount,
-                                         bool loop, const std::vector<double>& swing) {
+                                         bool loop, const std::vector<double>& swing,
+                                         double fade_share) {
   std::vector<PivotBlend> blend(static_cast<size_t>(std::max(frameCount, 0)));
   const int count = static_cast<int>(periods.size());
   for (int i = 0; i < count; ++i) {
@@ -57,9 +55,9 @@ std::vector<PivotBlend> periodPivotBlend(const std::vector<Period>& periods, int
   };
   // The fade from period a into b around each of `boundaries`.
   const auto between = [&](int a, int b, std::initializer_list<double> boundaries) {
-    // Each period's part of the fade, (1 -+ s) half-widths, stays within kFadeShare of it.
+    // Each period's part of the fade, (1 -+ s) half-widths, stays within fade_share of it.
     const double s = fadeShift(swing[a], swing[b]);
-    const double half = kFadeShare * std::min(length(a) / (1.0 - s), length(b) / (1.0 + s));
+    const double half = fade_share * std::min(length(a) / (1.0 - s), length(b) / (1.0 + s));
     const double shift = half * s;
     for (const double boundary : boundaries) {
       fade(blend, a, b, boundary + shift, half);
@@ -72,25 +70,6 @@ std::vector<PivotBlend> periodPivotBlend(const std::vector<Period>& periods, int
     between(count - 1, 0, {0.0, static_cast<double>(frameCount - 1)});
   }
   return blend;
-}
-
-bool isLoop(const Clip& clip) {
-  const int last = clip.frameCount() - 1;
-  if (last < 1) {
-    return false;
-  }
-  const float maxAngle = glm::radians(1.0F);
-  for (int j = 0; j < clip.jointCount(); ++j) {
-    const Transform& a = clip.local(0, j);
-    const Transform& b = clip.local(last, j);
-    if (angleBetween(a.rotation, b.rotation) > maxAngle) {
-      return false;
-    }
-    if (clip.skeleton.parents[j] >= 0 && glm::distance(a.translation, b.translation) > 1e-3F) {
-      return false;
-    }
-  }
-  return true;
 }
 
 } // namespace emotionize

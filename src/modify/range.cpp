@@ -62,6 +62,19 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
   for (int k = 0; k < frameCount; ++k) {
     input[k] = clip.local(k, joint).rotation;
   }
+  // A loop (Segmentation::loops) is scaled closed: its seam (the small turn from the last rotation
+  // back to the first) is spread over the clip before and taken out after, so the scaled ends match
+  // as well as the source's and a swing factor above 1 does not widen the seam.
+  std::vector<glm::quat> closing(static_cast<size_t>(frameCount), glm::quat(1, 0, 0, 0));
+  if (loop && frameCount > 1) {
+    const glm::quat seam =
+        alignHemisphere(glm::inverse(input.back()) * input.front(), glm::quat(1, 0, 0, 0));
+    for (int k = 0; k < frameCount; ++k) {
+      closing[k] = glm::slerp(glm::quat(1, 0, 0, 0), seam,
+                              static_cast<float>(k) / static_cast<float>(frameCount - 1));
+      input[k] = glm::normalize(input[k] * closing[k]);
+    }
+  }
   // The solver measures in the tangent space at each period's mean, where frame k of the
   // output is the rotation vector offset(k) + g(k) · deviation(k): a first-order picture of
   // the exact measure at a tenth of its cost per trial. It serves for the target and the
@@ -123,7 +136,8 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
                          });
   const std::vector<double> perFrame = frameFactors(blend, g);
   for (int k = 0; k < frameCount; ++k) {
-    clip.local(k, joint).rotation = scaleDeviation(input[k], pivot[k], deviation[k], perFrame[k]);
+    clip.local(k, joint).rotation = glm::normalize(
+        scaleDeviation(input[k], pivot[k], deviation[k], perFrame[k]) * glm::inverse(closing[k]));
   }
 }
 
@@ -143,6 +157,14 @@ void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Pe
   for (int k = 0; k < clip.frameCount(); ++k) {
     parents[k] = parentModel(clip, k, hips);
     height[k] = glm::dot(parents[k].apply(clip.local(k, hips).translation), up);
+  }
+  // A loop (Segmentation::loops) is scaled closed (as in scaleJoint): the change is computed on
+  // heights whose end meets their start and added to the real ones, so the seam stays the source's.
+  if (loop && clip.frameCount() > 1) {
+    const double seam = height.front() - height.back();
+    for (int k = 0; k < clip.frameCount(); ++k) {
+      height[k] += seam * k / (clip.frameCount() - 1);
+    }
   }
   // Scaling a period about its own mean scales its measured amplitude by exactly `factor`.
   std::vector<double> means;
@@ -191,7 +213,7 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
   if (clip.frameCount() == 0 || segmentation.periods.empty()) {
     return;
   }
-  const bool loop = isLoop(clip);
+  const bool loop = segmentation.loops;
   std::vector<int> scaled;
   for (const RoleInfo& info : roleTable()) {
     const int joint = mapping.joint(info.role);

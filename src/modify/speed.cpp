@@ -4,75 +4,9 @@
 #include <cmath>
 
 #include "core/pose.hpp"
-#include "segment/effector_signals.hpp"
+#include "modify/warp_pace.hpp"
 
 namespace emotionize {
-namespace {
-
-constexpr double kMinRelativeSpeed = 0.1;
-constexpr double kMaxRelativeSpeed = 10.0;
-
-// The main end effector's body-space speed per frame (central differences), or empty when it
-// is not mapped.
-std::vector<double> effectorSpeed(const Clip& clip, const HumanoidMapping& mapping,
-                                  const Segmentation& segmentation) {
-  const int effector = mapping.joint(segmentation.main_effector);
-  if (effector < 0 || effector >= clip.jointCount() || clip.frameCount() < 2) {
-    return {};
-  }
-  const std::vector<glm::vec3> path = bodyTrack(clip, mapping, effector);
-  const int last = clip.frameCount() - 1;
-  std::vector<double> speed(path.size());
-  for (int k = 0; k <= last; ++k) {
-    const int a = std::max(k - 1, 0);
-    const int b = std::min(k + 1, last);
-    speed[k] = glm::distance(path[b], path[a]) * clip.fps / (b - a);
-  }
-  return speed;
-}
-
-// Output time (seconds from the start) of every source frame.
-std::vector<double> outputTimes(const Clip& clip, const Segmentation& segmentation,
-                                const SpeedSettings& settings, const std::vector<double>& speed) {
-  const double sharpness = std::max(settings.acceleration_sharpness, -1.0);
-  std::vector<double> time(static_cast<size_t>(clip.frameCount()), 0.0);
-  std::vector<double> weight;
-  for (const Period& period : segmentation.periods) {
-    const int frames = period.end_frame - period.start_frame;
-    if (frames <= 0) {
-      continue;
-    }
-    const double duration =
-        frames / clip.fps / (settings.tempo_factor * settings.factorFor(period.category));
-    weight.assign(static_cast<size_t>(frames + 1), 1.0);
-    if (sharpness != 0.0 && !speed.empty()) {
-      double mean = 0.0;
-      for (int k = period.start_frame; k <= period.end_frame; ++k) {
-        mean += speed[k];
-      }
-      mean /= frames + 1;
-      if (mean > 1e-9) {
-        for (int i = 0; i <= frames; ++i) {
-          const double relative = std::clamp(speed[period.start_frame + i] / mean,
-                                             kMinRelativeSpeed, kMaxRelativeSpeed);
-          weight[i] = std::pow(relative, -sharpness);
-        }
-      }
-    }
-    double total = 0.0;
-    for (int i = 0; i < frames; ++i) {
-      total += weight[i] + weight[i + 1];
-    }
-    double elapsed = 0.0;
-    for (int i = 0; i < frames; ++i) {
-      elapsed += (weight[i] + weight[i + 1]) / total * duration;
-      time[period.start_frame + i + 1] = time[period.start_frame] + elapsed;
-    }
-  }
-  return time;
-}
-
-} // namespace
 
 TimeWarp buildTimeWarp(const Clip& clip, const HumanoidMapping& mapping,
                        const Segmentation& segmentation, const SpeedSettings& settings,
@@ -84,23 +18,34 @@ TimeWarp buildTimeWarp(const Clip& clip, const HumanoidMapping& mapping,
     warp.source_frame.assign(static_cast<size_t>(std::max(clip.frameCount(), 0)), 0.0);
     return warp;
   }
-  const bool shaped = settings.acceleration_sharpness != 0.0;
-  std::vector<double> time =
-      outputTimes(clip, segmentation, settings,
-                  shaped ? effectorSpeed(clip, mapping, segmentation) : std::vector<double>{});
+  std::vector<double> pace = warpPace(clip, mapping, segmentation, settings);
+  // Output time at every source frame: the integral of the pace, linear between frames.
+  std::vector<double> time(pace.size(), 0.0);
+  for (int k = 0; k < last; ++k) {
+    time[k + 1] = time[k] + 0.5 * (pace[k] + pace[k + 1]);
+  }
   const auto outputFrames = static_cast<int>(std::lround(time.back() * output_fps)) + 1;
-  // Stretch to a whole number of output frames so the last one shows the last source frame.
-  const double stretch = (outputFrames - 1) / output_fps / time.back();
-  for (double& t : time) {
-    t *= stretch;
+  // Stretch to a whole number of output frames so the last one shows the last source frame;
+  // pace in output frames from here on.
+  const double scale = (outputFrames - 1) / time.back();
+  for (int k = 0; k <= last; ++k) {
+    time[k] *= scale;
+    pace[k] *= scale;
   }
   warp.source_frame.resize(static_cast<size_t>(outputFrames));
+  int k = 0;
   for (int i = 0; i < outputFrames; ++i) {
-    const double t = i / output_fps;
-    const auto upper = std::upper_bound(time.begin(), time.end(), t);
-    const int k = std::clamp(static_cast<int>(upper - time.begin()) - 1, 0, last - 1);
-    const double span = time[k + 1] - time[k];
-    double source = span > 0.0 ? k + std::clamp((t - time[k]) / span, 0.0, 1.0) : k;
+    const double t = i;
+    while (k < last - 1 && time[k + 1] <= t) {
+      ++k;
+    }
+    // Inside [k, k + 1] the output time is time[k] + pace[k] u + (pace[k + 1] - pace[k]) u² / 2;
+    // u solves it for t (the stable root of the quadratic).
+    const double elapsed = std::max(t - time[k], 0.0);
+    const double half = 0.5 * (pace[k + 1] - pace[k]);
+    const double root = std::sqrt(std::max(pace[k] * pace[k] + 4.0 * half * elapsed, 0.0));
+    const double u = elapsed > 0.0 ? std::clamp(2.0 * elapsed / (pace[k] + root), 0.0, 1.0) : 0.0;
+    double source = k + u;
     // Land exactly on source samples where the warp passes through them.
     if (std::abs(source - std::round(source)) < 1e-9) {
       source = std::round(source);

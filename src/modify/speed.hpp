@@ -3,16 +3,23 @@
 //
 // Thesis equation 5: a period's new duration is its old duration / (tempo_factor × the factor
 // of its category), so its mean velocity changes by exactly that factor. Inside a period the
-// output time spent per source frame is proportional to w = (v / v_mean)^(-sharpness), with v
-// the main end effector's body-space speed (clamped to [0.1, 10] × v_mean): sharpness -1 spends
-// time in proportion to distance (even velocity, sustained), 0 keeps the captured timing, +1
-// lingers where the effector is slow and rushes the peaks (sudden). Sharpness below -1 acts as
-// -1.
+// acceleration shaping redistributes time: sharpness -1 evens the main end effector's speed
+// out (sustained), 0 keeps the captured timing, +1 lingers where it is slow and rushes the
+// peaks (sudden); beyond -1 or +1 it acts as -1 or +1.
+//
+// The warp's rate (source frames per output frame) is continuous, also across period
+// boundaries (the warp is C1), and bounded: the pace it integrates (modify/warp_pace.hpp) keeps
+// every frame's rate within a factor kRateLimit (1.3) of its period's mean rate (cross-faded
+// over a quarter of each period on both sides of a boundary). So the whole body is never
+// fast-forwarded through the instants where the effector stops, and the shaping delivers part
+// of the evenness or peakiness the sharpness asks for rather than all of it. The pace is linear
+// between source frames; each output frame's source frame solves its quadratic integral.
 //
 // The output is sampled at the output fps from the (range- and posture-modified) source
 // frames (core/pose.hpp sampleLocalPose); root motion is resampled with everything else, so a
 // slower walk covers the same ground in more time. The first and last output frames show the
-// first and last source frames, so a loop stays a loop.
+// first and last source frames, and a looping clip (Segmentation::loops) has the same rate at both
+// ends, so a loop stays a loop.
 
 #include "core/clip.hpp"
 #include "emotion/profile.hpp"

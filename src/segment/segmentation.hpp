@@ -34,6 +34,12 @@ struct Segmentation {
   int main_effector_joint = -1; // the skeleton joint playing main_effector, -1 when unmapped
   std::vector<Period> periods;
   std::vector<FootContact> contacts;
+  // Whether the clip loops (first and last pose equal, root travel aside). The segmenter leaves
+  // it false; the pipeline sets it from quality/loop.hpp, the one loop detector, and the
+  // modifiers and constraints then treat the clip as periodic (range wraps its pivots and
+  // factors round the seam and scales the loop closed, the warp's rate is equal at both ends,
+  // the foot lock holds both ends alike).
+  bool loops = false;
 };
 
 } // namespace emotionize

@@ -175,7 +175,7 @@ TEST(Range, BounceScalesHipsHeightAboutItsPeriodMean) {
 
 TEST(Range, LoopStaysALoopAndOutputIsValid) {
   const auto h = syntheticHumanoid();
-  ASSERT_TRUE(isLoop(h.clip));
+  ASSERT_TRUE(h.segmentation.loops);
   Clip clip = h.clip;
   RangeSettings settings;
   settings.scale_A = 1.7;

@@ -99,8 +99,88 @@ TEST(Speed, SustainedEvensTheVelocityAndSuddenSharpensIt) {
   // Shaping redistributes time inside periods; each period keeps its duration.
   EXPECT_EQ(even.outputFrameCount(), h.clip.frameCount());
   EXPECT_NEAR(outputFrameOf(even, 15), 15.0, 1e-6);
-  EXPECT_LT(speedVariation(resampleClip(h.clip, even), h.mapping), 0.6 * captured);
+  // The shaping is bounded (modify/warp_pace.hpp): on this swing, whose speed falls to zero
+  // at every boundary, it takes out a third of the variation or adds two fifths.
+  EXPECT_LT(speedVariation(resampleClip(h.clip, even), h.mapping), 0.7 * captured);
   EXPECT_GT(speedVariation(resampleClip(h.clip, sharp), h.mapping), 1.3 * captured);
+}
+
+// Source frames per output frame, one per step between output frames.
+std::vector<double> rates(const TimeWarp& warp) {
+  std::vector<double> out;
+  for (size_t i = 1; i < warp.source_frame.size(); ++i) {
+    out.push_back(warp.source_frame[i] - warp.source_frame[i - 1]);
+  }
+  return out;
+}
+
+double largestLogRateStep(const TimeWarp& warp) {
+  const std::vector<double> r = rates(warp);
+  double worst = 0.0;
+  for (size_t i = 1; i < r.size(); ++i) {
+    worst = std::max(worst, std::abs(std::log(r[i] / r[i - 1])));
+  }
+  return worst;
+}
+
+TEST(Speed, RateIsContinuousAcrossAPeriodStep) {
+  // Outgoing periods at half the rate of incoming ones: a step of x2 in the rate, which the
+  // warp used to take in one frame (a log step of ln 2 = 0.69).
+  const auto h = syntheticHumanoid();
+  SpeedSettings settings;
+  settings.outgoing_factor = 0.5;
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, settings, h.clip.fps);
+  expectMonotone(warp, h.clip.frameCount());
+  // The fade spans a quarter of each 15-frame period on either side of the boundary: the
+  // smoothstep's steepest slope is 1.5 ln 2 / 7.5 = 0.14 per source frame, and an output frame
+  // covers at most one source frame.
+  EXPECT_LT(largestLogRateStep(warp), 0.15);
+  // Every rate stays near the range of the two periods' mean rates (0.5 and 1 source frames per
+  // output frame): the fades' share of the neighbour's rate is paid back inside the period.
+  for (const double r : rates(warp)) {
+    EXPECT_GT(r, 0.5 / 1.1);
+    EXPECT_LT(r, 1.0 * 1.1);
+  }
+  // Each period still lasts what it was asked to.
+  EXPECT_EQ(warp.outputFrameCount(), 2 * 30 + 2 * 15 + 1);
+  EXPECT_NEAR(outputFrameOf(warp, 15), 30.0, 1e-6);
+  EXPECT_NEAR(outputFrameOf(warp, 30), 45.0, 1e-6);
+  EXPECT_NEAR(outputFrameOf(warp, 45), 75.0, 1e-6);
+}
+
+TEST(Speed, SustainedShapingDoesNotFastForwardANearStop) {
+  // One period in which the hand nearly stops half-way while the hips walk on at a steady
+  // 1.2 m/s: sad's evening-out used to give the stop almost no output time, so the whole body
+  // (hips included) rushed through it at up to 10x.
+  auto h = syntheticHumanoid();
+  const int hips = h.mapping.joint(Role::hips);
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    const double x = k / 60.0; // 0..1 over the clip
+    // Angle along a smooth curve whose speed dips to 2% of its mean at x = 0.5.
+    const double angle =
+        60.0 * (x + 0.98 * std::sin(2.0 * 3.14159265358979 * x) / (2.0 * 3.14159265358979));
+    h.clip.local(k, arm).rotation = test::aboutX(static_cast<float>(angle));
+    h.clip.local(k, hips).translation.z = static_cast<float>(1.2 * k / h.clip.fps);
+  }
+  h.segmentation = test::onePeriod(h.clip);
+  SpeedSettings sad;
+  sad.tempo_factor = 0.8;
+  sad.acceleration_sharpness = -1.0;
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, sad, h.clip.fps);
+  expectMonotone(warp, h.clip.frameCount());
+  const Clip out = resampleClip(h.clip, warp);
+  // The hips' peak speed over their mean speed, against the source's (1: steady).
+  double peak = 0.0;
+  for (int k = 1; k < out.frameCount(); ++k) {
+    peak = std::max(peak, static_cast<double>(out.local(k, hips).translation.z -
+                                              out.local(k - 1, hips).translation.z));
+  }
+  const double mean = static_cast<double>(out.local(out.frameCount() - 1, hips).translation.z) /
+                      (out.frameCount() - 1);
+  EXPECT_LE(peak / mean, 1.5);
+  EXPECT_GT(peak / mean, 1.1); // the stop is still shortened: sad evens the hand out
+  EXPECT_NEAR(out.duration(), h.clip.duration() / 0.8, 1.0 / out.fps);
 }
 
 TEST(Speed, OutputFpsResamplesFromTheSourceAndKeepsLoops) {
@@ -135,6 +215,23 @@ TEST(Speed, RootMotionFollowsTheWarp) {
   // Same ground covered, in twice the time.
   EXPECT_NEAR(out.local(120, hips).translation.z, 3.0F, 1e-5F);
   EXPECT_NEAR(out.local(60, hips).translation.z, 1.5F, 1e-5F);
+}
+
+TEST(Speed, ALoopRunsAtTheSameRateAtBothEnds) {
+  // The synthetic swing is a loop (Segmentation::loops); its first period is outgoing, its last
+  // incoming, so without the wrap their different factors and the shaping would meet at the
+  // seam with different rates (a hitch every time the cycle repeats).
+  const auto h = syntheticHumanoid();
+  SpeedSettings settings;
+  settings.outgoing_factor = 0.7;
+  settings.acceleration_sharpness = -0.8;
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, settings, h.clip.fps);
+  expectMonotone(warp, h.clip.frameCount());
+  // The last step and the first are neighbours across the seam: they differ no more than any
+  // two neighbouring steps inside the clip.
+  const std::vector<double> r = rates(warp);
+  EXPECT_LE(std::abs(std::log(r.front() / r.back())), 1.1 * largestLogRateStep(warp));
+  EXPECT_LT(largestLogRateStep(warp), 0.2);
 }
 
 } // namespace

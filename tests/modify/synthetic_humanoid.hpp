@@ -76,6 +76,7 @@ inline SyntheticHumanoid syntheticHumanoid(float swing_deg = 20.0F) {
   for (int i = 0; i < 4; ++i) {
     h.segmentation.periods.push_back({i * 15, (i + 1) * 15, categories[i % 2], 0.0F, 0.0F});
   }
+  h.segmentation.loops = true; // two whole cycles: frame 60 repeats frame 0
   return h;
 }
 
