@@ -12,8 +12,10 @@
 #include "io/gltf_source.hpp"
 #include "mapping/mapping_json.hpp"
 #include "modify/constraints.hpp"
+#include "pipeline/dense_clip.hpp"
 #include "pipeline/interrupt.hpp"
 #include "pipeline/report.hpp"
+#include "quality/loop.hpp"
 #include "segment/segmenter.hpp"
 
 namespace emotionize {
@@ -70,6 +72,7 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
     segmentOptions.boundaries_s = work.settings->period_boundaries_s;
   }
   work.segmentation = segmentClip(clip, *mapping, segmentOptions);
+  work.segmentation.loops = measureLoopSeam(clip, *mapping).loops;
   if (!clip.validate()) {
     work.measured = measureClip(clip, *mapping, work.segmentation);
   }
@@ -126,6 +129,14 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   }
   if (file->clips.empty()) {
     return inputFailed(input.string() + ": the file holds no animation");
+  }
+  for (Clip& clip : file->clips) {
+    if (std::optional<Clip> dense = densified(clip)) {
+      spdlog::info("{}: {}: keyed at {:.4g} fps, sparser than {:.4g} fps; resampled at {:.4g} fps "
+                   "for the time warp (the output keeps that rate)",
+                   input.string(), clip.name, clip.fps, kMinClipFps, dense->fps);
+      clip = std::move(*dense);
+    }
   }
 
   std::vector<AnimationWork> work;
