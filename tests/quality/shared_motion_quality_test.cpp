@@ -23,6 +23,7 @@
 #include "modify/chain.hpp"
 #include "modify/constraints.hpp"
 #include "quality/limits.hpp"
+#include "quality/loop.hpp"
 #include "quality/motion_quality.hpp"
 #include "segment/segmenter.hpp"
 #include "support/test_paths.hpp"
@@ -76,7 +77,8 @@ TEST_P(SharedMotionQuality, EveryEmotionHoldsTheLimits) {
   ASSERT_NE(clip, nullptr) << shared.path << " has no animation '" << shared.animation << "'";
   Result<HumanoidMapping> mapping = mapHumanoid(*clip, {});
   ASSERT_TRUE(mapping.ok()) << mapping.error().message();
-  const Segmentation segmentation = segmentClip(*clip, *mapping, {});
+  Segmentation segmentation = segmentClip(*clip, *mapping, {});
+  segmentation.loops = measureLoopSeam(*clip, *mapping).loops; // as the pipeline sets it
   const ClipMeasurements measured = measureClip(*clip, *mapping, segmentation);
   for (const char* emotion : {"angry", "sad", "happy"}) {
     Result<EmotionProfile> profile = loadEmotion(emotion);
