@@ -16,18 +16,6 @@ float horizontalDrift(std::span<const glm::vec3> positions, const glm::vec3& up)
   return drift;
 }
 
-glm::vec3 verticalAxis(const glm::vec3& characterUp) {
-  int axis = 1;
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(characterUp[i]) > std::abs(characterUp[axis])) {
-      axis = i;
-    }
-  }
-  glm::vec3 vertical{0.0F};
-  vertical[axis] = characterUp[axis] < 0.0F ? -1.0F : 1.0F;
-  return vertical;
-}
-
 std::vector<glm::vec3> jointTrack(const Clip& clip, int joint, int first, int last) {
   const int begin = std::max(first, 0);
   const int end = std::min(last, clip.frameCount() - 1);

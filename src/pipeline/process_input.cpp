@@ -12,6 +12,7 @@
 #include "io/gltf_source.hpp"
 #include "mapping/mapping_json.hpp"
 #include "modify/constraints.hpp"
+#include "pipeline/dense_clip.hpp"
 #include "pipeline/interrupt.hpp"
 #include "pipeline/report.hpp"
 #include "quality/limits.hpp"
@@ -94,9 +95,8 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
           applyConstraints(result->clip, prepared.clip(), result->warp, prepared.mapping(),
                            prepared.segmentation(), work[a].settings.effector_targets);
     }
-    Result<MotionQuality> quality =
-        checkQuality(*result, prepared, output.string() + ": " + prepared.clip().name,
-                     plan.quality_errors);
+    Result<MotionQuality> quality = checkQuality(
+        *result, prepared, output.string() + ": " + prepared.clip().name, plan.quality_errors);
     if (!quality) {
       return quality.error();
     }
@@ -120,6 +120,14 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   }
   if (file->clips.empty()) {
     return inputFailed(input.string() + ": the file holds no animation");
+  }
+  for (Clip& clip : file->clips) {
+    if (std::optional<Clip> dense = densified(clip)) {
+      spdlog::info("{}: {}: keyed at {:.4g} fps, sparser than {:.4g} fps; resampled at {:.4g} fps "
+                   "for the time warp (the output keeps that rate)",
+                   input.string(), clip.name, clip.fps, kMinClipFps, dense->fps);
+      clip = std::move(*dense);
+    }
   }
 
   std::vector<AnimationWork> work;

@@ -44,7 +44,7 @@
 //   the same frames; the contact with the largest excess.
 // - WarpRate: the warp's rate (source seconds per output second, 1 = unchanged tempo) between
 //   consecutive output frames, and its largest change from one output frame to the next.
-// - LoopSeam: quality/loop.hpp.
+// - LoopSeam: segment/loop.hpp.
 
 #include <optional>
 #include <vector>
@@ -52,7 +52,7 @@
 #include "core/clip.hpp"
 #include "mapping/humanoid_mapping.hpp"
 #include "modify/time_warp.hpp"
-#include "quality/loop.hpp"
+#include "segment/loop.hpp"
 #include "segment/segmentation.hpp"
 
 namespace emotionize {

@@ -35,6 +35,11 @@ struct Segmentation {
   int main_effector_joint = -1; // the skeleton joint playing main_effector, -1 when unmapped
   std::vector<Period> periods;
   std::vector<FootContact> contacts;
+  // Whether the clip loops (first and last pose equal, root travel aside; segment/loop.hpp, the
+  // one loop detector). The modifiers and constraints then treat the clip as periodic (range
+  // wraps its pivots and factors round the seam and scales the loop closed, the warp's rate is
+  // equal at both ends, the foot lock holds both ends alike).
+  bool loops = false;
 };
 
 // Whether the periods tile a clip of `frameCount` frames as described above; the error names

@@ -5,6 +5,7 @@
 
 #include "segment/effector_signals.hpp"
 #include "segment/foot_contacts.hpp"
+#include "segment/loop.hpp"
 #include "segment/period_finder.hpp"
 #include "segment/signal_filter.hpp"
 
@@ -85,6 +86,7 @@ Segmentation segmentClip(const Clip& clip, const HumanoidMapping& mapping,
                              ? *options.main_effector
                              : chooseEffector(tracks, mapping, thresholds.smoothing_sigma_frames);
   result.main_effector_joint = mapping.joint(result.main_effector);
+  result.loops = measureLoopSeam(clip, mapping).loops;
   if (result.main_effector_joint < 0 || tracks.frame_count == 0) {
     result.periods.push_back({0, std::max(0, tracks.frame_count - 1), PeriodCategory::hold});
     return result;

@@ -24,6 +24,7 @@
 #include "modify/constraints.hpp"
 #include "quality/limits.hpp"
 #include "quality/motion_quality.hpp"
+#include "segment/loop.hpp"
 #include "segment/segmenter.hpp"
 #include "support/test_paths.hpp"
 
@@ -76,7 +77,7 @@ TEST_P(SharedMotionQuality, EveryEmotionHoldsTheLimits) {
   ASSERT_NE(clip, nullptr) << shared.path << " has no animation '" << shared.animation << "'";
   Result<HumanoidMapping> mapping = mapHumanoid(*clip, {});
   ASSERT_TRUE(mapping.ok()) << mapping.error().message();
-  const Segmentation segmentation = segmentClip(*clip, *mapping, {});
+  Segmentation segmentation = segmentClip(*clip, *mapping, {});
   const ClipMeasurements measured = measureClip(*clip, *mapping, segmentation);
   for (const char* emotion : {"angry", "sad", "happy"}) {
     Result<EmotionProfile> profile = loadEmotion(emotion);

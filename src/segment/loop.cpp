@@ -1,10 +1,10 @@
-#include "quality/loop.hpp"
+#include "segment/loop.hpp"
 
 #include <algorithm>
 #include <vector>
 
 #include "core/pose.hpp"
-#include "modify/foot_drift.hpp"
+#include "mapping/vertical_axis.hpp"
 
 namespace emotionize {
 namespace {
