@@ -5,6 +5,7 @@
 
 #include "emotion/measure.hpp"
 #include "emotion/profile_schema.hpp"
+#include "modify/hinge_limits.hpp"
 #include "modify/posture.hpp"
 #include "modify/range.hpp"
 #include "modify/speed.hpp"
@@ -139,6 +140,9 @@ Result<EmotionResult> runChain(const Clip& clip, const HumanoidMapping& mapping,
     }
     if (runs(Domain::posture)) {
       applyPosture(work, mapping, scaled.posture);
+    }
+    if (runs(Domain::range) || runs(Domain::posture)) {
+      limitHinges(work, measureHingeLimits(clip, mapping));
     }
     const SpeedSettings speed = runs(Domain::speed) ? scaled.speed : SpeedSettings{};
     result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);

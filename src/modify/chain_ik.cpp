@@ -41,13 +41,24 @@ TwoBoneIkResult reachWithChain(const Skeleton& skeleton, std::span<Transform> lo
   std::vector<Transform> model;
   ancestorsToModel(skeleton, local, chain.end, model); // every joint read is one of them
   const int upperParent = skeleton.parents[chain.upper];
+  const glm::vec3 upper = model[chain.upper].translation;
+  const glm::vec3 lower = model[chain.lower].translation;
+  const glm::vec3 end = model[chain.end].translation;
+  std::optional<glm::vec3> poleDirection = goal.pole_direction;
+  if (!poleDirection && goal.hinge && glm::length(end - upper) > 0.0F) {
+    poleDirection = hingeBendDirection(glm::normalize(end - upper),
+                                       hingeAxisModel(*goal.hinge, model[chain.lower].rotation));
+  }
+  // A pole a chain's length out along the direction is clear of the upper->target line.
+  const float reach = glm::length(lower - upper) + glm::length(end - lower);
   const TwoBoneIkInput input{upperParent < 0 ? Transform{} : model[upperParent],
                              model[chain.upper],
                              model[skeleton.parents[chain.lower]],
                              model[chain.lower],
                              model[chain.end],
                              goal.position,
-                             model[chain.lower].translation};
+                             poleDirection ? upper + reach * *poleDirection : lower,
+                             goal.hinge};
   const TwoBoneIkResult solved = solveTwoBoneIk(input);
 
   local[chain.upper].rotation = blend(local[chain.upper].rotation, solved.upper_local, weight);

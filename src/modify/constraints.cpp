@@ -195,13 +195,11 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
 
   const int blendFrames =
       std::max(1, static_cast<int>(std::lround(kConstraintBlendSeconds * output.fps)));
-  const std::vector<LegChain> legs = legChains(mapping, output.skeleton);
+  const std::vector<LegChain> legs =
+      legChains(mapping, output.skeleton, measureHingeLimits(source, mapping));
   const LegsBefore before(output, legs, mapping.joint(Role::hips));
-  // The joints the pass reads from the warped source: feet and toes, and targets' effectors.
-  std::vector<int> sourceJoints;
-  for (const LegChain& leg : legs) {
-    sourceJoints.insert(sourceJoints.end(), {leg.chain.end, leg.toes});
-  }
+  // The joints the pass reads from the warped source: the legs, and targets' effectors.
+  std::vector<int> sourceJoints = warpedSourceJoints(legs);
   for (const EffectorTarget& target : targets) {
     sourceJoints.push_back(mapping.joint(target.effector));
   }

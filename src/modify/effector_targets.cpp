@@ -95,7 +95,8 @@ nlohmann::ordered_json holdEffectorTargets(Clip& output, const Clip& source, con
       const std::span<Transform> local = framePoseOf(output, k);
       const float weight = holdWeight(k, instant, blend_frames);
       if (target.position) {
-        ChainGoal chainGoal{reference.translation, std::nullopt, weight};
+        ChainGoal chainGoal{reference.translation, std::nullopt, weight, std::nullopt,
+                            std::nullopt};
         if (target.orientation) {
           chainGoal.end_rotation = reference.rotation;
         }

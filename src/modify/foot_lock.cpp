@@ -32,15 +32,21 @@ float heightOf(const glm::vec3& p, const glm::vec3& up) {
   return glm::dot(p, up);
 }
 
-// How far the hips must drop along `up` so the leg (at kReachFraction of its length) reaches
-// the target; 0 when it already does.
-float loweringNeeded(const std::vector<Transform>& model, const IkChain& chain,
+// How far the hips must drop along `up` so the leg (at kReachFraction of its length, and no
+// straighter than its knee's range allows) reaches the target; 0 when it already does.
+float loweringNeeded(const std::vector<Transform>& model, const LegChain& leg,
                      const glm::vec3& target, const glm::vec3& up) {
+  const IkChain& chain = leg.chain;
   const glm::vec3 hip = model[chain.upper].translation;
   const glm::vec3 knee = model[chain.lower].translation;
-  const float legLength =
-      glm::length(knee - hip) + glm::length(model[chain.end].translation - knee);
-  const float reach = kReachFraction * legLength;
+  const glm::vec3 ankle = model[chain.end].translation;
+  const float legLength = glm::length(knee - hip) + glm::length(ankle - knee);
+  float reach = kReachFraction * legLength;
+  if (leg.knee) {
+    const glm::vec3 axis = hingeAxisModel(*leg.knee, model[chain.lower].rotation);
+    reach = std::min(reach,
+                     hingeReach(hip, knee, ankle, axis, std::max(0.0F, leg.knee->min_flexion_rad)));
+  }
   const glm::vec3 offset = hip - target;
   const float squared = glm::dot(offset, offset);
   if (squared <= reach * reach) {
@@ -116,28 +122,56 @@ void keepAboveFloor(const Skeleton& skeleton, std::span<Transform> local, const 
   }
   if (deficit > kFloorTolerance_m) {
     reachWithChain(skeleton, local, leg.chain,
-                   {foot.translation + deficit * up, foot.rotation, 1.0F});
+                   {foot.translation + deficit * up, foot.rotation, 1.0F, std::nullopt, leg.knee});
   }
+}
+
+// Where the time-warped source's knee points at output frame k (modify/hinge.hpp).
+glm::vec3 sourceBendDirection(const WarpedSource& warped, int k, const LegChain& leg) {
+  const glm::vec3 hip = warped.model(k, leg.chain.upper).translation;
+  const glm::vec3 ankle = warped.model(k, leg.chain.end).translation;
+  const glm::vec3 line = ankle - hip;
+  if (glm::length(line) <= 0.0F) {
+    return glm::vec3(0.0F);
+  }
+  return hingeBendDirection(glm::normalize(line),
+                            hingeAxisModel(*leg.knee, warped.model(k, leg.chain.lower).rotation));
 }
 
 } // namespace
 
-std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& skeleton) {
+std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& skeleton,
+                                const std::vector<HingeLimit>& limits) {
   std::vector<LegChain> legs;
   for (const LegRoles& roles : kLegRoles) {
     LegChain leg{
         roles.side,
         {mapping.joint(roles.upper), mapping.joint(roles.lower), mapping.joint(roles.foot)},
-        mapping.joint(roles.toes)};
+        mapping.joint(roles.toes),
+        std::nullopt};
     if (!isChain(skeleton, leg.chain)) {
       continue;
     }
     if (leg.toes >= skeleton.size()) {
       leg.toes = -1;
     }
+    for (const HingeLimit& hinge : limits) {
+      if (hinge.chain.upper == leg.chain.upper && hinge.chain.lower == leg.chain.lower &&
+          hinge.chain.end == leg.chain.end) {
+        leg.knee = hinge.axis;
+      }
+    }
     legs.push_back(leg);
   }
   return legs;
+}
+
+std::vector<int> warpedSourceJoints(const std::vector<LegChain>& legs) {
+  std::vector<int> joints;
+  for (const LegChain& leg : legs) {
+    joints.insert(joints.end(), {leg.chain.upper, leg.chain.lower, leg.chain.end, leg.toes});
+  }
+  return joints;
 }
 
 std::vector<LockedContact> planContacts(const Segmentation& segmentation,
@@ -196,7 +230,7 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
       if (weight[i] > 0.0F) {
         ancestorsToModel(output.skeleton, local, legs[i].chain.end, model);
         const glm::vec3 target = warped.model(k, legs[i].chain.end).translation;
-        drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i].chain, target, up));
+        drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i], target, up));
       }
     }
     if (drop > 0.0F && hips >= 0 && hips < joints) {
@@ -209,9 +243,13 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
       }
       const LegChain& leg = legs[i];
       const Transform& sourceFoot = warped.model(k, leg.chain.end);
-      ChainGoal goal{sourceFoot.translation, std::nullopt, weight[i]};
+      ChainGoal goal{sourceFoot.translation, std::nullopt, weight[i], std::nullopt, std::nullopt};
       if (leg.toes >= 0) {
         goal.end_rotation = sourceFoot.rotation;
+      }
+      if (leg.knee) {
+        goal.hinge = leg.knee;
+        goal.pole_direction = sourceBendDirection(warped, k, leg);
       }
       reachWithChain(output.skeleton, local, leg.chain, goal);
       if (leg.toes >= 0) {

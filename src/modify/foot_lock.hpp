@@ -2,23 +2,28 @@
 // Planted feet after the emotion modifiers: every foot contact of the SOURCE clip (source
 // frames) is mapped into output frames through the time warp, and during it the foot is put
 // back where the time-warped source had it (ankle position; foot orientation and toe rotation
-// too when the rig maps toes) by two-bone IK on thigh, shin and foot, with the knee kept in its
-// current bending plane. The correction fades in and out over `blend_frames` output frames on
-// each side of a contact (smoothstep weights, so there is no pop). When a planted leg cannot
-// reach, the hips joint is lowered along the vertical (verticalAxis of the character's up) (by at
-// most a quarter of the leg length). Afterwards no foot or toe joint of either leg is below the
-// lowest height it has in the source or the time-warped source (the source's floor level).
+// too when the rig maps toes) by two-bone IK on thigh, shin and foot: the knee folds about its
+// hinge axis (modify/hinge_limits.hpp, within the source's range) and points where the
+// time-warped source's knee points (its bend direction, defined however straight the leg is),
+// so a nearly straight leg does not spin about itself. The correction fades in and out over
+// `blend_frames` output frames on each side of a contact (smoothstep weights, so there is no pop).
+// When a planted leg cannot reach, the hips joint is lowered along the vertical (verticalAxis of
+// the character's up) (by at most a quarter of the leg length). Afterwards no foot or toe joint of
+// either leg is below the lowest height it has in the source or the time-warped source (the
+// source's floor level).
 //
 // Only thigh, shin, foot and toe local rotations and the hips joint's local translation change;
 // horizontal root motion stays the source's, retimed by the warp, so the planted feet and the
 // pelvis move together as in the source.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/clip.hpp"
 #include "mapping/humanoid_mapping.hpp"
 #include "modify/chain_ik.hpp"
+#include "modify/hinge_limits.hpp"
 #include "modify/hold_window.hpp"
 #include "modify/time_warp.hpp"
 #include "modify/warped_source.hpp"
@@ -28,13 +33,17 @@ namespace emotionize {
 
 struct LegChain {
   Side side = Side::left;
-  IkChain chain; // upperLeg, lowerLeg, foot
-  int toes = -1; // -1 when the rig maps no toes
+  IkChain chain;                 // upperLeg, lowerLeg, foot
+  int toes = -1;                 // -1 when the rig maps no toes
+  std::optional<HingeAxis> knee; // the knee's hinge, when the source bends it (else the IK
+                                 // takes the bend plane from the positions)
 };
 
-// The legs whose upperLeg, lowerLeg and foot roles are mapped and form a chain.
+// The legs whose upperLeg, lowerLeg and foot roles are mapped and form a chain, with their
+// knees' hinges among `limits` (modify/hinge_limits.hpp measureHingeLimits).
 [[nodiscard]] std::vector<LegChain> legChains(const HumanoidMapping& mapping,
-                                              const Skeleton& skeleton);
+                                              const Skeleton& skeleton,
+                                              const std::vector<HingeLimit>& limits);
 
 struct LockedContact {
   FootContact contact;   // as in the source (source frames)
@@ -49,6 +58,9 @@ struct LockedContact {
 [[nodiscard]] std::vector<LockedContact> planContacts(const Segmentation& segmentation,
                                                       const std::vector<LegChain>& legs,
                                                       const Clip& source, const TimeWarp& warp);
+
+// The joints the pass reads from the time-warped source (WarpedSource) for `legs`.
+[[nodiscard]] std::vector<int> warpedSourceJoints(const std::vector<LegChain>& legs);
 
 // Runs the pass over `output` in place (it must be hemisphere-continuous, as a valid Clip is;
 // only the legs' tracks are re-aligned afterwards), holding the contacts of `locked`.

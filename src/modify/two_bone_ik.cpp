@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace emotionize {
 namespace {
@@ -41,6 +42,31 @@ glm::vec3 hingeAxis(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
     return glm::normalize(towardsPole);
   }
   return anyPerpendicular(a - b);
+}
+
+// The turn of the lower joint about the rig's hinge `axis` (model space, through b) that
+// brings the end to `distance` from a, as nearly as the axis allows, at a flexion within the
+// hinge's range (bent the positive way). Nothing when the axis lies along a bone.
+std::optional<glm::quat> foldAboutHinge(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                                        const glm::vec3& axis, const HingeAxis& hinge,
+                                        float distance) {
+  const glm::vec3 toUpper = perpendicularPart(a - b, axis);
+  const glm::vec3 toEnd = perpendicularPart(c - b, axis);
+  const float upperRadius = glm::length(toUpper);
+  const float endRadius = glm::length(toEnd);
+  if (upperRadius < kTiny * glm::length(a - b) || endRadius < kTiny * glm::length(c - b)) {
+    return std::nullopt;
+  }
+  // The fold keeps the offset of a and c along the axis and the two radii; only the angle
+  // between the radii (pi minus the flexion) changes.
+  const float along = glm::dot(c - a, axis);
+  const float cosInterior =
+      (along * along + upperRadius * upperRadius + endRadius * endRadius - distance * distance) /
+      (2.0F * upperRadius * endRadius);
+  const float wanted =
+      std::clamp(glm::pi<float>() - std::acos(std::clamp(cosInterior, -1.0F, 1.0F)),
+                 hinge.min_flexion_rad, hinge.max_flexion_rad);
+  return glm::angleAxis(wanted - hingeFlexion(a, b, c, axis), axis);
 }
 
 // Only the bone upper->lower (or lower->end) has length: that bone aims at the target alone.
@@ -95,16 +121,27 @@ TwoBoneIkResult solveTwoBoneIk(const TwoBoneIkInput& in) {
     out = aimOneBone(in, lowerLength < kTiny);
   } else {
     // 1. Fold or unfold the lower joint about its hinge so |end - upper| is the target distance
-    //    (clamped to what the bones can span).
+    //    (clamped to what the bones can span and, with the rig's hinge, its flexion range).
     const float distance = std::clamp(
         glm::length(in.target - a), std::abs(upperLength - lowerLength), upperLength + lowerLength);
-    const glm::vec3 hinge = hingeAxis(a, b, c, in.pole);
-    const float currentAngle = signedAngle(a - b, c - b, hinge);
-    const float cosWanted =
-        (upperLength * upperLength + lowerLength * lowerLength - distance * distance) /
-        (2.0F * upperLength * lowerLength);
-    const float wantedAngle = std::acos(std::clamp(cosWanted, -1.0F, 1.0F));
-    const glm::quat fold = glm::angleAxis(wantedAngle - currentAngle, hinge);
+    const std::optional<glm::vec3> rigAxis =
+        in.hinge ? std::optional(hingeAxisModel(*in.hinge, in.lower.rotation)) : std::nullopt;
+    std::optional<glm::quat> rigFold;
+    if (rigAxis) {
+      rigFold = foldAboutHinge(a, b, c, *rigAxis, *in.hinge, distance);
+    }
+    glm::quat fold{1.0F, 0.0F, 0.0F, 0.0F};
+    if (rigFold) {
+      fold = *rigFold;
+    } else {
+      const glm::vec3 hinge = hingeAxis(a, b, c, in.pole);
+      const float currentAngle = signedAngle(a - b, c - b, hinge);
+      const float cosWanted =
+          (upperLength * upperLength + lowerLength * lowerLength - distance * distance) /
+          (2.0F * upperLength * lowerLength);
+      const float wantedAngle = std::acos(std::clamp(cosWanted, -1.0F, 1.0F));
+      fold = glm::angleAxis(wantedAngle - currentAngle, hinge);
+    }
     const glm::vec3 folded = b + fold * (c - b);
 
     // 2. Swing the upper joint so the end points at the target.
@@ -114,13 +151,16 @@ TwoBoneIkResult solveTwoBoneIk(const TwoBoneIkInput& in) {
     }
     const glm::quat swing = rotationBetween(folded - a, aim);
 
-    // 3. Twist about the upper->target line so the knee lies on the pole's side. A pole close
-    //    to that line says little about the side (a nearly straight leg): the twist fades out
-    //    with the pole's distance from the line, so the chain never spins about itself.
+    // 3. Twist about the upper->target line so the knee lies on the pole's side. With the
+    //    rig's hinge the chain's side is its bend direction, defined however straight it is.
+    //    Without it the side is the knee point's, which says little when the chain is nearly
+    //    straight, and so does a pole close to that line: the twist then fades out with the
+    //    pole's distance from the line, so the chain never spins about itself.
     glm::quat twist{1.0F, 0.0F, 0.0F, 0.0F};
     if (glm::length(aim) >= kTiny) {
       const glm::vec3 line = glm::normalize(aim);
-      const glm::vec3 knee = perpendicularPart(swing * (b - a), line);
+      const glm::vec3 knee = rigFold ? hingeBendDirection(line, swing * *rigAxis)
+                                     : perpendicularPart(swing * (b - a), line);
       const glm::vec3 pole = perpendicularPart(in.pole - a, line);
       const float poleDistance = glm::length(pole);
       if (glm::length(knee) > kTiny && poleDistance > kTiny) {

@@ -8,21 +8,32 @@
 // the current pose (equal to `upper` when lower is upper's child; with a twist joint in
 // between it is that joint).
 //
-// The lower joint turns about its current hinge axis (the normal of the plane upper, lower,
-// end) so the chain gets the right length, then the upper joint swings the end onto the target
-// and twists about the upper->target line so the lower joint (knee, elbow) lies on the pole's
-// side: the bend plane contains the pole. Pass the current knee as the pole to keep the bend
-// plane. A pole within 0.2 x the shorter bone of the upper->target line twists the chain only
-// partly (none at all on the line): there the bend side is ill-defined and following it would
-// spin the leg about itself. An unreachable target gets the chain straightened towards it (the
-// closest point along the line upper->target). Straight chains, a pole on the upper->target line, a
-// target on the upper joint and zero-length bones are handled without NaN (a zero-length bone
-// leaves the other bone to aim alone; two zero-length bones change nothing).
+// The lower joint turns about its hinge axis so the chain gets the right length, then the upper
+// joint swings the end onto the target and twists about the upper->target line so the lower
+// joint (knee, elbow) lies on the pole's side: the bend plane contains the pole.
+//
+// With `hinge` (the axis known from the rig, modify/hinge.hpp; ozz-animation's IKTwoBoneJob
+// works the same way) the fold turns about that axis to a flexion within its range, and the
+// twist puts the chain's bend direction (modify/hinge.hpp hingeBendDirection) towards the pole:
+// both are defined however straight the chain is, so a nearly straight leg whose target moves a
+// little turns a little. Pass a pole well off the upper->target line (e.g. the source's bend
+// direction times a bone length); the knee point itself says little about the side when the
+// leg is nearly straight.
+// Without `hinge` the axis is the normal of the plane upper, lower, end (undefined for a
+// straight chain: then the plane through the pole); a pole within 0.2 x the shorter bone of the
+// upper->target line then twists the chain only partly (none at all on the line).
+// An unreachable target gets the chain straightened towards it (the closest point along the
+// line upper->target, as straight as the hinge's range allows). Straight chains, a pole on the
+// upper->target line, a target on the upper joint and zero-length bones are handled without NaN
+// (a zero-length bone leaves the other bone to aim alone; two zero-length bones change nothing).
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <optional>
+
 #include "core/transform.hpp"
+#include "modify/hinge.hpp"
 
 namespace emotionize {
 
@@ -34,6 +45,7 @@ struct TwoBoneIkInput {
   Transform end;
   glm::vec3 target{0.0F};
   glm::vec3 pole{0.0F};
+  std::optional<HingeAxis> hinge; // absent: the axis from the three positions
 };
 
 struct TwoBoneIkResult {

@@ -52,7 +52,8 @@ std::vector<Transform> model(const Leg& leg) {
 
 TwoBoneIkInput inputFor(const Leg& leg, const glm::vec3& target, const glm::vec3& pole) {
   const std::vector<Transform> m = model(leg);
-  return {m[0], m[leg.upper], m[leg.lowerParent], m[leg.lower], m[leg.end], target, pole};
+  return {m[0],   m[leg.upper], m[leg.lowerParent], m[leg.lower], m[leg.end],
+          target, pole,         std::nullopt};
 }
 
 // Applies the solved locals and returns the new model pose (the real check: FK, not the
