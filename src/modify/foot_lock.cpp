@@ -159,6 +159,9 @@ std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& 
       if (hinge.chain.upper == leg.chain.upper && hinge.chain.lower == leg.chain.lower &&
           hinge.chain.end == leg.chain.end) {
         leg.knee = hinge.axis;
+        // A foot kept out of the floor or on its footprint may fold the knee as far as it
+        // must; only straightening is limited.
+        leg.knee->max_flexion_rad = glm::pi<float>();
       }
     }
     legs.push_back(leg);

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -200,6 +202,77 @@ TEST(TwoBoneIk, TwistJointBetweenThighAndShinIsRespected) {
   ASSERT_TRUE(result.reached);
   const std::vector<Transform> after = apply(leg, result);
   EXPECT_LT(glm::length(after[leg.end].translation - target), 1e-5F);
+}
+
+// The largest turn, degrees, of the knee's direction between consecutive solves of a nearly
+// straight leg whose target wanders by millimetres around full reach. Each solve starts
+// from the previous frame's result, as the foot lock does frame after frame.
+float largestKneeTurn() {
+  Leg leg = makeLeg(0.02F);
+  const glm::vec3 hip = model(leg)[leg.upper].translation;
+  const HingeAxis hinge{{1.0F, 0.0F, 0.0F}, 0.0F, glm::pi<float>()}; // makeLeg bends about X
+  float largest = 0.0F;
+  std::optional<glm::vec3> previous;
+  for (int k = 0; k < 60; ++k) {
+    const float phase = 0.4F * static_cast<float>(k);
+    // Around the straight leg's reach (0.9 m), sometimes beyond it, 2 mm sideways.
+    const glm::vec3 target =
+        hip + glm::vec3(0.002F * std::sin(phase), -0.898F - 0.004F * std::cos(1.7F * phase),
+                        0.002F * std::cos(phase));
+    TwoBoneIkInput input = inputFor(leg, target, model(leg)[leg.lower].translation);
+    input.hinge = hinge;
+    input.pole = hip + glm::vec3(0.0F, -0.45F, 0.9F); // the source's knee points forward
+    const std::vector<Transform> after = apply(leg, solveTwoBoneIk(input));
+    const glm::vec3 line = glm::normalize(after[leg.end].translation - hip);
+    // Where the knee points: the shin's hinge axis (X) crossed with the hip-foot line, defined
+    // however straight the leg is (as quality/hinge.hpp measures it).
+    const glm::vec3 direction =
+        hingeBendDirection(line, after[leg.lower].rotation * glm::vec3(1.0F, 0.0F, 0.0F));
+    if (previous) {
+      largest = std::max(largest, glm::degrees(std::acos(
+                                      std::clamp(glm::dot(direction, *previous), -1.0F, 1.0F))));
+    }
+    previous = direction;
+  }
+  return largest;
+}
+
+TEST(TwoBoneIk, NearlyStraightLegWithTheRigHingeTurnsLittleAsItsTargetWanders) {
+  // Issue 12: at most 20 degrees per frame; with the rig's hinge and a pole from the source it
+  // hardly turns at all, straight or not.
+  const float turn = largestKneeTurn();
+  EXPECT_LE(turn, 20.0F);
+  EXPECT_LE(turn, 1.0F);
+}
+
+TEST(TwoBoneIk, RigHingeFoldsAboutItsAxisAndReachesExactly) {
+  Leg leg = makeLeg(0.3F);
+  const std::vector<Transform> before = model(leg);
+  const glm::vec3 target = before[leg.end].translation + glm::vec3(0.03F, 0.12F, 0.05F);
+  TwoBoneIkInput input = inputFor(leg, target, before[leg.lower].translation);
+  input.hinge = HingeAxis{{1.0F, 0.0F, 0.0F}, 0.0F, glm::pi<float>()};
+  const TwoBoneIkResult result = solveTwoBoneIk(input);
+  ASSERT_TRUE(result.reached);
+  const std::vector<Transform> after = apply(leg, result);
+  EXPECT_LT(glm::length(after[leg.end].translation - target), 1e-5F);
+  // The shin's rotation relative to the thigh stays about the hinge (local X).
+  const glm::vec3 axis = glm::axis(result.lower_local);
+  EXPECT_NEAR(std::abs(axis.x), 1.0F, 1e-4F);
+}
+
+TEST(TwoBoneIk, RigHingeNeverFoldsPastItsStraightestFlexion) {
+  // A target beyond reach straightens the leg only as far as the hinge's range allows.
+  Leg leg = makeLeg(0.6F);
+  const std::vector<Transform> before = model(leg);
+  const glm::vec3 hip = before[leg.upper].translation;
+  TwoBoneIkInput input =
+      inputFor(leg, hip + glm::vec3(0.0F, -1.2F, 0.0F), before[leg.lower].translation);
+  input.hinge = HingeAxis{{1.0F, 0.0F, 0.0F}, 0.2F, glm::pi<float>()};
+  const std::vector<Transform> after = apply(leg, solveTwoBoneIk(input));
+  const glm::vec3 axis = after[leg.lower].rotation * glm::vec3(1.0F, 0.0F, 0.0F);
+  EXPECT_NEAR(hingeFlexion(after[leg.upper].translation, after[leg.lower].translation,
+                           after[leg.end].translation, axis),
+              0.2F, 1e-4F);
 }
 
 TEST(RotationBetween, OppositeDirectionsMakeAHalfTurn) {
