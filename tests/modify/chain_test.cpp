@@ -104,7 +104,9 @@ TEST(Chain, StrongProfileKeepsSkeletonAndGivesFiniteValidOutput) {
 }
 
 TEST(Chain, ReportMeasuresWhatTheModifiersDid) {
-  const auto h = syntheticHumanoid();
+  // The elbow bent by 20 more degrees: scale_A 1.5 about the mean then stays clear of
+  // straight, where the hinge limit (modify/hinge_limits.hpp) would stop the swing.
+  const auto h = syntheticHumanoid(20.0F, 20.0F);
   const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, strongProfile(), {});
   ASSERT_TRUE(result.ok()) << result.error().message();
   const auto& report = result->report;

@@ -22,12 +22,12 @@ inline glm::quat aboutX(float degrees) {
 }
 
 // 61 frames at 30 fps. The right arm swings about the character's right axis by
-// swing_deg · cos (two full cycles), the right elbow bends between 20 and 40 degrees (clear of
-// straight, where the hinge limit would stop a larger swing), the thighs swing in opposition,
-// the hips bob by 2 cm.
+// swing_deg · cos (two full cycles), the right elbow bends by elbow_deg + 10 + 10 cos degrees
+// (straight at one end of each swing for elbow_deg 0), the thighs swing in opposition, the
+// hips bob by 2 cm.
 // Periods: the four half-swings between the extremes (frames 0, 15, 30, 45, 60), alternately
 // outgoing and incoming.
-inline SyntheticHumanoid syntheticHumanoid(float swing_deg = 20.0F) {
+inline SyntheticHumanoid syntheticHumanoid(float swing_deg = 20.0F, float elbow_deg = 0.0F) {
   SyntheticHumanoid h;
   Skeleton& s = h.clip.skeleton;
   const auto add = [&](Role role, int parent, glm::vec3 offset) {
@@ -68,7 +68,7 @@ inline SyntheticHumanoid syntheticHumanoid(float swing_deg = 20.0F) {
   for (int k = 0; k < 61; ++k) {
     const float phase = 2.0F * 3.14159265F * static_cast<float>(k) / 30.0F;
     h.clip.local(k, rightUpperArm).rotation = aboutX(-swing_deg * std::cos(phase));
-    h.clip.local(k, rightLowerArm).rotation = aboutX(-30.0F - 10.0F * std::cos(phase));
+    h.clip.local(k, rightLowerArm).rotation = aboutX(-elbow_deg - 10.0F - 10.0F * std::cos(phase));
     h.clip.local(k, leftLeg).rotation = aboutX(-swing_deg * std::cos(phase));
     h.clip.local(k, rightLeg).rotation = aboutX(swing_deg * std::cos(phase));
     h.clip.local(k, hips).translation.y = 1.0F + 0.02F * std::cos(2.0F * phase);
