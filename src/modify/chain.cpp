@@ -5,6 +5,7 @@
 
 #include "emotion/measure.hpp"
 #include "emotion/profile_schema.hpp"
+#include "modify/hinge_limits.hpp"
 #include "modify/posture.hpp"
 #include "modify/range.hpp"
 #include "modify/speed.hpp"
@@ -100,6 +101,9 @@ Result<EmotionResult> applyEmotion(const PreparedClip& input, const EmotionProfi
     }
     if (runs(Domain::posture)) {
       applyPosture(work, mapping, scaled.posture);
+    }
+    if (runs(Domain::range) || runs(Domain::posture)) {
+      limitHinges(work, measureHingeLimits(clip, mapping));
     }
     const SpeedSettings speed = runs(Domain::speed) ? scaled.speed : SpeedSettings{};
     result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);
