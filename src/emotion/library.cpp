@@ -1,11 +1,10 @@
 #include "emotion/library.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "build_config.hpp"
 
+#include "core/bounded_file.hpp"
 #include "emotion/closest_match.hpp"
 #include "emotion/profile_parser.hpp"
 
@@ -56,16 +55,11 @@ fs::path shippedEmotionsDir() {
 }
 
 Result<EmotionProfile> loadEmotionFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{path.string(), "cannot open the emotion profile"};
+  Result<FileBytes> bytes = readBoundedFile(path, kMaxConfigFileBytes, "an emotion profile");
+  if (!bytes) {
+    return bytes.error();
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    return Error{path.string(), "cannot read the emotion profile"};
-  }
-  Result<EmotionProfile> profile = parseEmotionProfile(text.str(), path.string());
+  Result<EmotionProfile> profile = parseEmotionProfile(bytes->text(), path.string());
   if (profile) {
     profile->file = path;
   }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.hpp"
 #include "emotion/closest_match.hpp"
 #include "emotion/profile_schema.hpp"
 
@@ -160,34 +161,14 @@ private:
   std::set<std::string> seen_;
 };
 
-// 1-based line and column of a byte offset, for syntax errors.
-std::string lineColumn(std::string_view text, size_t offset) {
-  size_t line = 1;
-  size_t column = 1;
-  for (size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(column);
-}
-
 } // namespace
 
 Result<EmotionProfile> parseEmotionProfile(std::string_view json, const std::string& displayName) {
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(json.begin(), json.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is one past the offending character.
-    const size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    return Error{displayName + ":" + lineColumn(json, at),
-                 "invalid JSON (" + std::string(e.what()) + ")"};
+  Result<nlohmann::json> document = parseJson(json, displayName);
+  if (!document) {
+    return document.error();
   }
-  return Parser(displayName).parse(document);
+  return Parser(displayName).parse(*document);
 }
 
 } // namespace emotionize

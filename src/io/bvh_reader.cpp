@@ -6,13 +6,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "core/bounded_file.hpp"
 #include "core/pose.hpp"
 #include "io/bvh_lexer.hpp"
 
@@ -28,9 +28,10 @@ constexpr long long kMaxChannelsPerJoint = 6;
 // The most joint transforms one clip may hold (670 MB, as for glTF): beyond that a file is
 // refused rather than exhausting memory.
 constexpr unsigned long long kMaxTransforms = 1ULL << 24;
-// The largest file read into memory: at ~10 bytes per value, a clip at kMaxTransforms with six
-// channels per joint is about 1 GiB of text.
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
+// Frame times outside this range are refused: below it the rate (and every kernel and sample
+// count derived from it) explodes, above it key times lose meaning.
+constexpr double kMinFrameTimeS = 1e-4; // 10000 fps
+constexpr double kMaxFrameTimeS = 10.0; // 0.1 fps
 
 struct BvhJoint {
   std::string name; // empty for an End Site until the hierarchy is complete
@@ -360,6 +361,11 @@ Result<MotionHeader> parseMotionHeader(BvhLexer& lex, const BvhHierarchy& hierar
     return lex.errorAt(timeStart, "expected a positive frame time in seconds, found " +
                                       formatNumber(*frameTime));
   }
+  if (*frameTime < kMinFrameTimeS || *frameTime > kMaxFrameTimeS) {
+    return lex.errorAt(timeStart, "expected a frame time from " + formatNumber(kMinFrameTimeS) +
+                                      " to " + formatNumber(kMaxFrameTimeS) + " s, found " +
+                                      formatNumber(*frameTime));
+  }
   header.frame_time_s = *frameTime;
   header.fps = fpsFromFrameTime(*frameTime);
   return header;
@@ -442,6 +448,9 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
     return Error{"--bvh-scale", "expected a positive finite scale, found " +
                                     formatNumber(*options.scale_to_metres)};
   }
+  if (text.starts_with("\xEF\xBB\xBF")) { // a UTF-8 byte order mark, invisible in editors
+    text.remove_prefix(3);
+  }
   BvhLexer lex(text, displayName);
   Result<BvhHierarchy> hierarchy = HierarchyParser(lex).parse();
   if (!hierarchy) {
@@ -479,24 +488,13 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
 }
 
 Result<MotionFile> readBvh(const std::filesystem::path& path, const BvhReadOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    return Error{path.string(),
-                 ec ? "cannot read the file: " + ec.message() : "expected a regular file"};
+  // At ~10 bytes per value, a clip at kMaxTransforms with six channels per joint is about the
+  // motion file limit (1 GiB) of text.
+  Result<FileBytes> file = readBoundedFile(path, kMaxMotionFileBytes, "a BVH file");
+  if (!file) {
+    return file.error();
   }
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) {
-    return Error{path.string(), "expected a BVH file of at most " + std::to_string(kMaxFileBytes) +
-                                    " bytes, found " + std::to_string(size)};
-  }
-  std::ifstream in(path, std::ios::binary);
-  // Not zero-filled first (a std::string would be): the read overwrites every byte.
-  const size_t bytes = ec ? 0 : static_cast<size_t>(size);
-  const std::unique_ptr<char[]> text = std::make_unique_for_overwrite<char[]>(bytes);
-  if (ec || !in.read(text.get(), static_cast<std::streamsize>(bytes))) {
-    return Error{path.string(), "cannot read the file"};
-  }
-  return parseBvh(std::string_view(text.get(), bytes), path.string(), options);
+  return parseBvh(file->text(), path.string(), options);
 }
 
 } // namespace emotionize

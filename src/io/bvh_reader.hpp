@@ -28,9 +28,11 @@
 // Errors name "file:line:column" and what was expected: unknown keywords and channel names,
 // bad counts, non-numeric and non-finite values, frame lines with the wrong number of values,
 // a Frames: count that does not match the frame lines, duplicate joint names, an unexpected
-// end of file. Memory is bounded by the text: nothing is reserved from the claimed Frames:
-// count beyond what the remaining text can hold, so a file claiming 10^9 frames is an error,
-// not an allocation.
+// end of file, a Frame Time outside 0.0001 to 10 s (the rate and everything sized by it, such
+// as smoothing kernels, stays bounded). Memory is bounded by the text: nothing is reserved from
+// the claimed Frames: count beyond what the remaining text can hold, so a file claiming 10^9
+// frames is an error, not an allocation; readBvh reads only a regular file of at most 1 GiB
+// (core/bounded_file.hpp). A leading UTF-8 byte order mark is skipped.
 
 #include <filesystem>
 #include <optional>

@@ -5,13 +5,18 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
-#include <fstream>
-#include <iterator>
-#include <limits>
 #include <optional>
+#include <span>
+#include <string_view>
+
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
+#include "core/bounded_file.hpp"
+#include "core/json_text.hpp"
+#include "io/glb_container.hpp"
+#include "io/gltf_json_rules.hpp"
 #include "io/gltf_validate.hpp"
 
 namespace emotionize {
@@ -22,6 +27,7 @@ namespace fs = std::filesystem;
 // The folder tinygltf may read from (canonical).
 struct Fence {
   fs::path folder;
+  std::vector<fs::path>* read; // every file read through the fence
 };
 
 bool inside(const Fence& fence, const std::string& file) {
@@ -47,7 +53,21 @@ bool fencedReadWholeFile(std::vector<unsigned char>* out, std::string* err, cons
     *err = "outside the input's folder";
     return false;
   }
-  return tinygltf::ReadWholeFile(out, err, file, nullptr);
+  Result<FileBytes> bytes = readBoundedFile(file, kMaxMotionFileBytes, "a glTF buffer or image");
+  if (!bytes) {
+    *err = bytes.error().message();
+    return false;
+  }
+  out->assign(bytes->bytes().begin(), bytes->bytes().end());
+  static_cast<const Fence*>(user)->read->emplace_back(file);
+  return true;
+}
+
+// Existence by stat, without opening: tinygltf's own check opens the file, which blocks on a
+// FIFO. Reading (above) then says what the file is.
+bool fileExistsWithoutOpening(const std::string& file, void* /*user*/) {
+  struct stat info {};
+  return ::stat(file.c_str(), &info) == 0;
 }
 
 // Keeps the encoded image bytes for the writer instead of decoding them. tinygltf hands over an
@@ -147,7 +167,7 @@ std::optional<Error> checkUris(const nlohmann::json& document, const std::string
   return std::nullopt;
 }
 
-bool hasGlbMagic(const std::vector<unsigned char>& bytes) {
+bool hasGlbMagic(std::span<const unsigned char> bytes) {
   return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
 }
 
@@ -156,41 +176,6 @@ bool hasGlbExtension(const fs::path& path) {
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension == ".glb";
-}
-
-// The JSON text of a file: all of a .gltf, the first chunk of a .glb. A .glb whose header does
-// not match its size is an Error; other container defects are left for tinygltf to describe.
-Result<std::optional<std::string>> jsonText(const std::vector<unsigned char>& bytes, bool binary,
-                                            const std::string& file) {
-  if (!binary) {
-    return std::optional<std::string>(std::string(bytes.begin(), bytes.end()));
-  }
-  constexpr std::size_t kHeader = 12;
-  constexpr std::size_t kChunkHeader = 8;
-  constexpr std::uint32_t kJsonChunk = 0x4E4F534A;
-  if (bytes.size() < kHeader) {
-    return Error{file, "truncated: " + std::to_string(bytes.size()) +
-                           " bytes, less than the 12-byte .glb header"};
-  }
-  std::uint32_t total = 0;
-  std::memcpy(&total, bytes.data() + 8, 4);
-  if (total > bytes.size()) {
-    return Error{file, "truncated: the header says " + std::to_string(total) +
-                           " bytes, the file has " + std::to_string(bytes.size())};
-  }
-  std::uint32_t length = 0;
-  std::uint32_t type = 0;
-  if (bytes.size() < kHeader + kChunkHeader) {
-    return std::optional<std::string>();
-  }
-  std::memcpy(&length, bytes.data() + kHeader, 4);
-  std::memcpy(&type, bytes.data() + kHeader + 4, 4);
-  if (type != kJsonChunk || length > bytes.size() - kHeader - kChunkHeader) {
-    return std::optional<std::string>();
-  }
-  const auto begin = bytes.begin() + static_cast<std::ptrdiff_t>(kHeader + kChunkHeader);
-  return std::optional<std::string>(
-      std::string(begin, begin + static_cast<std::ptrdiff_t>(length)));
 }
 
 // tinygltf's multi-line message as one line.
@@ -209,55 +194,40 @@ std::string oneLine(const std::string& text) {
   return out;
 }
 
-std::optional<Error> precheck(const std::vector<unsigned char>& bytes, bool binary,
+// The JSON text through the one strict JSON entry (depth, duplicate keys) and the glTF rules
+// tinygltf would not check, before tinygltf parses it.
+std::optional<Error> precheck(std::span<const unsigned char> bytes, bool binary,
                               const std::string& file) {
-  Result<std::optional<std::string>> text = jsonText(bytes, binary, file);
-  if (!text) {
-    return text.error();
+  std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (binary) {
+    Result<GlbChunks> chunks = splitGlb(bytes, file);
+    if (!chunks) {
+      return chunks.error();
+    }
+    text = chunks->json;
   }
-  if (!text->has_value()) {
-    return std::nullopt;
+  Result<nlohmann::json> document = parseJson(text, file);
+  if (!document) {
+    return document.error();
   }
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(**text);
-  } catch (const nlohmann::json::exception& e) { // parse_error, or out_of_range for 1e500
-    // what() starts with "[json.exception.parse_error.101] "; keep the readable part.
-    std::string what = e.what();
-    const std::size_t bracket = what.find("] ");
-    return Error{file, "invalid JSON: " +
-                           (bracket == std::string::npos ? what : what.substr(bracket + 2))};
-  }
-  if (!document.is_object()) {
+  if (!document->is_object()) {
     return Error{file, "invalid glTF: the top level is not a JSON object"};
   }
-  return checkUris(document, file);
+  if (std::optional<Error> problem = checkGltfJson(*document, file)) {
+    return problem;
+  }
+  return checkUris(*document, file);
 }
 
 } // namespace
 
 Result<GltfDocument> loadGltfDocument(const fs::path& path) {
   const std::string file = path.filename().string();
-  std::error_code status;
-  if (fs::exists(path, status) && !fs::is_regular_file(path, status)) {
-    return Error{path.string(), "not a regular file"};
+  Result<FileBytes> read = readBoundedFile(path, kMaxMotionFileBytes, "a glTF file");
+  if (!read) {
+    return read.error();
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{path.string(), "cannot open the file"};
-  }
-  std::vector<unsigned char> bytes;
-  try {
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  } catch (const std::ios_base::failure& e) { // libstdc++ throws from underflow on read errors
-    return Error{path.string(), std::string("cannot read the file: ") + e.what()};
-  }
-  if (in.bad()) {
-    return Error{path.string(), "cannot read the file"};
-  }
-  if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
-    return Error{file, "the file is larger than 4 GiB, which tinygltf cannot read"};
-  }
+  const std::span<const unsigned char> bytes = read->bytes();
   // The container is what the bytes say; the extension only has to agree for .glb.
   const bool binary = hasGlbMagic(bytes);
   if (!binary && hasGlbExtension(path)) {
@@ -268,16 +238,18 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path) {
   }
 
   std::error_code error;
-  Fence fence{fs::weakly_canonical(fs::absolute(path, error).parent_path(), error)};
+  GltfDocument document;
+  Fence fence{fs::weakly_canonical(fs::absolute(path, error).parent_path(), error),
+              &document.external_files};
   if (error) {
     return Error{path.string(), "cannot resolve the file's folder: " + error.message()};
   }
-  GltfDocument document;
   document.binary = binary;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageEncoded, &document.model);
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{
-      tinygltf::FileExists, keepFilePath, fencedReadWholeFile, tinygltf::WriteWholeFile, &fence});
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExistsWithoutOpening, keepFilePath,
+                                              fencedReadWholeFile, tinygltf::WriteWholeFile,
+                                              &fence});
   std::string err;
   std::string warn;
   const auto length = static_cast<unsigned int>(bytes.size());

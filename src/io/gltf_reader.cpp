@@ -301,6 +301,7 @@ Result<MotionFile> readGltf(const std::filesystem::path& path) {
   out.path = path;
   out.format = source->binary ? MotionFormat::glb : MotionFormat::gltf;
   out.notes = std::move(document->warnings);
+  out.external_files = std::move(document->external_files);
   for (std::size_t a = 0; a < model.animations.size(); ++a) {
     Result<AnimationClip> clip = readAnimation(*source, skeleton, static_cast<int>(a), file);
     if (!clip) {

@@ -23,6 +23,9 @@ struct MotionFile {
   // every clip has the same skeleton: one joint per node of the document.
   std::vector<Clip> clips;
   std::shared_ptr<const GltfSource> gltf; // null for BVH input
+  // The other files the reader read (a glTF's buffer and image files), so that no output
+  // replaces them either.
+  std::vector<std::filesystem::path> external_files;
   // What the reader decided on the user's behalf (units detected, sampling rate chosen, ...),
   // one sentence each, for the caller to log.
   std::vector<std::string> notes;

@@ -193,7 +193,7 @@ Result<CharacterFile> characterFileFromJson(const nlohmann::json& json, const st
 }
 
 Result<CharacterFile> readCharacterFile(const std::filesystem::path& path) {
-  Result<nlohmann::json> json = readJsonFile(path);
+  Result<nlohmann::json> json = readJsonFile(path, "a character file");
   if (!json) {
     return json.error();
   }

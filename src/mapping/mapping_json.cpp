@@ -1,7 +1,7 @@
 #include "mapping/mapping_json.hpp"
 
-#include <fstream>
-#include <sstream>
+#include "core/bounded_file.hpp"
+#include "core/json_text.hpp"
 
 namespace emotionize {
 namespace {
@@ -85,27 +85,16 @@ Result<MappingOverrides> overridesFromJson(const nlohmann::json& object, const s
   return overrides;
 }
 
-Result<nlohmann::json> readJsonFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{path.string(), "cannot open the file"};
+Result<nlohmann::json> readJsonFile(const std::filesystem::path& path, std::string_view kind) {
+  Result<FileBytes> bytes = readBoundedFile(path, kMaxConfigFileBytes, kind);
+  if (!bytes) {
+    return bytes.error();
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    // what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
-    std::string what = e.what();
-    if (const size_t bracket = what.find("] "); bracket != std::string::npos) {
-      what.erase(0, bracket + 2);
-    }
-    return Error{path.string(), "invalid JSON: " + what};
-  }
+  return parseJson(bytes->text(), path.string());
 }
 
 Result<MappingOverrides> readMappingFile(const std::filesystem::path& path) {
-  Result<nlohmann::json> json = readJsonFile(path);
+  Result<nlohmann::json> json = readJsonFile(path, "a mapping file");
   if (!json) {
     return json.error();
   }

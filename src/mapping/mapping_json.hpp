@@ -40,8 +40,10 @@ namespace emotionize {
 
 [[nodiscard]] Result<MappingOverrides> readMappingFile(const std::filesystem::path& path);
 
-// Parses a whole JSON file; errors name the file with line and column.
-[[nodiscard]] Result<nlohmann::json> readJsonFile(const std::filesystem::path& path);
+// Parses a whole JSON configuration file (a regular file of at most kMaxConfigFileBytes,
+// core/bounded_file.hpp; strict JSON, core/json_text.hpp); `kind` names it in the size error.
+[[nodiscard]] Result<nlohmann::json> readJsonFile(const std::filesystem::path& path,
+                                                  std::string_view kind);
 
 [[nodiscard]] std::string_view matchSourceName(MatchSource source);
 

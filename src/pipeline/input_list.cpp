@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <map>
+#include <sstream>
+#include <string_view>
 #include <system_error>
+
+#include "core/bounded_file.hpp"
+#include "core/file_identity.hpp"
 
 namespace emotionize {
 namespace {
@@ -42,7 +46,8 @@ Status addArgument(const std::string& argument, std::vector<fs::path>& out) {
   return {};
 }
 
-Status addListStream(std::istream& in, const std::string& listName, std::vector<fs::path>& out) {
+Status addListText(std::string_view text, std::vector<fs::path>& out) {
+  std::istringstream in{std::string(text)};
   std::string line;
   while (std::getline(in, line)) {
     const auto first = line.find_first_not_of(" \t\r");
@@ -54,17 +59,22 @@ Status addListStream(std::istream& in, const std::string& listName, std::vector<
       return added;
     }
   }
-  if (in.bad()) {
-    return Error{listName, "cannot read the input list"};
-  }
   return {};
 }
 
-// The key under which two spellings of one file compare equal.
-std::string identity(const fs::path& path) {
-  std::error_code error;
-  fs::path canonical = fs::weakly_canonical(path, error);
-  return (error ? fs::absolute(path).lexically_normal() : canonical).generic_string();
+// Standard input may be endless (`- < /dev/zero`): at most the list limit is read.
+Status addListStream(std::istream& in, std::vector<fs::path>& out) {
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) {
+    return Error{"<stdin>", "cannot read the input list"};
+  }
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigFileBytes) {
+    return Error{"<stdin>", "expected an input list of at most " +
+                                std::to_string(kMaxConfigFileBytes) + " bytes, found more"};
+  }
+  return addListText(text, out);
 }
 
 } // namespace
@@ -77,15 +87,16 @@ bool hasMotionExtension(const fs::path& path) {
 Result<InputList> collectInputs(const std::vector<std::string>& arguments,
                                 std::istream& standardInput) {
   std::vector<fs::path> named;
+  std::vector<fs::path> lists;
   for (const std::string& argument : arguments) {
     Status added;
     if (argument == "-") {
-      added = addListStream(standardInput, "<stdin>", named);
+      added = addListStream(standardInput, named);
     } else if (argument.size() > 1 && argument.front() == '@') {
       const std::string listPath = argument.substr(1);
-      std::ifstream list(listPath);
-      added = list ? addListStream(list, listPath, named)
-                   : Status(Error{listPath, "cannot open the input list"});
+      Result<FileBytes> list = readBoundedFile(listPath, kMaxConfigFileBytes, "an input list");
+      added = list ? addListText(list->text(), named) : Status(list.error());
+      lists.emplace_back(listPath);
     } else {
       added = addArgument(argument, named);
     }
@@ -100,9 +111,10 @@ Result<InputList> collectInputs(const std::vector<std::string>& arguments,
 
   std::sort(named.begin(), named.end());
   InputList list;
+  list.lists = std::move(lists);
   std::map<std::string, fs::path> seen; // identity -> the spelling kept
   for (const fs::path& path : named) {
-    auto [it, inserted] = seen.emplace(identity(path), path);
+    auto [it, inserted] = seen.emplace(pathKey(path), path);
     if (inserted) {
       list.files.push_back(path);
     } else {

@@ -6,7 +6,9 @@
 // - A directory is searched recursively for .bvh, .gltf and .glb (case-insensitive).
 // - "@list.txt" names a list file and "-" the list on standard input: one path per line,
 //   relative paths relative to the current directory (as tar -T and response files do);
-//   blank lines and lines starting with '#' are ignored; entries may be directories.
+//   blank lines and lines starting with '#' are ignored; entries may be directories. A list
+//   holds at most kMaxConfigFileBytes (16 MiB, core/bounded_file.hpp); a list file must be a
+//   regular file.
 // The result is sorted by path and free of duplicates (a file named twice is processed once
 // and reported as skipped), so a batch and its shards do not depend on argument order.
 
@@ -27,6 +29,7 @@ struct SkippedInput {
 struct InputList {
   std::vector<std::filesystem::path> files; // sorted, unique
   std::vector<SkippedInput> skipped;        // duplicates, by the kept file's path
+  std::vector<std::filesystem::path> lists; // the @list files read (no output may replace one)
 };
 
 // Errors: an unreadable list file or directory, or no motion file at all.

@@ -7,10 +7,13 @@ namespace emotionize {
 
 std::vector<glm::vec3> gaussianSmooth(std::span<const glm::vec3> signal, double sigma_frames) {
   std::vector<glm::vec3> out(signal.begin(), signal.end());
-  if (sigma_frames <= 0.0 || signal.size() < 2) {
+  if (!(sigma_frames > 0.0) || signal.size() < 2) {
     return out;
   }
-  const int radius = static_cast<int>(std::ceil(3.0 * sigma_frames));
+  // Readers bound the frame rate, so sigma stays small; the cap keeps the int conversion and
+  // the kernel's size defined whatever a caller passes.
+  constexpr double kMaxRadius = 1 << 20;
+  const int radius = static_cast<int>(std::min(std::ceil(3.0 * sigma_frames), kMaxRadius));
   std::vector<double> kernel(static_cast<size_t>(2 * radius + 1));
   double sum = 0.0;
   for (int i = -radius; i <= radius; ++i) {

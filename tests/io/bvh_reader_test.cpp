@@ -237,7 +237,8 @@ TEST(BvhReader, MissingFileAndFolderAreErrors) {
             path.string() + ": cannot read the file: No such file or directory");
   const Result<MotionFile> folder = readBvh(testData("bvh"), {});
   ASSERT_FALSE(folder.ok());
-  EXPECT_EQ(folder.error().message(), testData("bvh").string() + ": expected a regular file");
+  EXPECT_EQ(folder.error().message(),
+            testData("bvh").string() + ": expected a regular file, found a folder");
 }
 
 struct BrokenFile {

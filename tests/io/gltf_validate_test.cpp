@@ -175,7 +175,7 @@ TEST(GltfBroken, DirectoryIsNotReadAsAFile) {
   const std::filesystem::path path = test::testData("gltf/good");
   const Result<MotionFile> file = readGltf(path);
   ASSERT_FALSE(file.ok());
-  EXPECT_EQ(file.error().message(), path.string() + ": not a regular file");
+  EXPECT_EQ(file.error().message(), path.string() + ": expected a regular file, found a folder");
 }
 
 TEST(GltfBroken, MissingFileNamesItsPath) {
