@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -19,6 +18,8 @@
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
+#include "core/bounded_file.hpp"
+#include "core/file_identity.hpp"
 #include "emotion/profile_schema.hpp"
 #include "io/atomic_file.hpp"
 
@@ -51,10 +52,12 @@ Result<std::vector<PathPair>> collectPairs(const AnalyzeOptions& options) {
     pairs.emplace_back(options.pair_values[i], options.pair_values[i + 1]);
   }
   if (!options.pairs_file.empty()) {
-    std::ifstream in(options.pairs_file);
-    if (!in) {
-      return Error{options.pairs_file.string(), "cannot be read"};
+    Result<FileBytes> list =
+        readBoundedFile(options.pairs_file, kMaxConfigFileBytes, "a pairs list");
+    if (!list) {
+      return list.error();
     }
+    std::istringstream in{std::string(list->text())};
     // Relative paths in a list file are relative to the list's folder.
     const fs::path base = options.pairs_file.parent_path();
     std::string line;
@@ -188,10 +191,36 @@ Status writeText(const fs::path& path, const std::string& text) {
                              {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
 }
 
+// -o and --leave-one-out replace neither a take, the pairs list, nor each other.
+Status checkOutputs(const AnalyzeOptions& options, const std::vector<PathPair>& pairs) {
+  ReadFiles read;
+  for (const auto& [neutral, emotional] : pairs) {
+    read.add(neutral, "the neutral take");
+    read.add(emotional, "the emotional take");
+  }
+  if (!options.pairs_file.empty()) {
+    read.add(options.pairs_file, "the pairs list");
+  }
+  for (const fs::path& output : {options.output, options.leave_one_out_table}) {
+    if (output.empty()) {
+      continue;
+    }
+    if (Status free = read.checkOutput(output, "choose another output path"); !free) {
+      return free;
+    }
+    read.add(output, "the other output");
+  }
+  return {};
+}
+
 int runAnalyze(const AnalyzeOptions& options) {
   Result<std::vector<PathPair>> pairs = collectPairs(options);
   if (!pairs) {
     spdlog::error("{}", pairs.error().message());
+    return kExitUsage;
+  }
+  if (Status free = checkOutputs(options, *pairs); !free) {
+    spdlog::error("{}", free.error().message());
     return kExitUsage;
   }
   EmotionProfile base;

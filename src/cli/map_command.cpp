@@ -12,6 +12,8 @@
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
+#include "core/file_identity.hpp"
+#include "core/json_text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/motion_reader.hpp"
 #include "mapping/joint_mapper.hpp"
@@ -63,6 +65,19 @@ void printTable(const HumanoidMapping& mapping, const Skeleton& skeleton) {
 
 int runMap(const MapCommandOptions& options) {
   setupLogging(LogFormat::text, Verbosity::normal);
+  if (!options.write_json.empty()) {
+    ReadFiles read;
+    read.add(options.input, "the input");
+    if (!options.map_file.empty()) {
+      read.add(options.map_file, "the mapping file");
+    }
+    if (const Status free =
+            read.checkOutput(options.write_json, "choose another --write-json path");
+        !free) {
+      spdlog::error("{}", free.error().message());
+      return kExitUsage;
+    }
+  }
   MappingOverrides overrides;
   if (!options.map_file.empty()) {
     Result<MappingOverrides> read = readMappingFile(options.map_file);
@@ -96,7 +111,13 @@ int runMap(const MapCommandOptions& options) {
   }
   printTable(*mapping, clip->skeleton);
   if (!options.write_json.empty()) {
-    const std::string text = mappingFileJson(*mapping, clip->skeleton).dump(2) + "\n";
+    Result<std::string> json =
+        dumpJson(mappingFileJson(*mapping, clip->skeleton), 2, options.write_json.string());
+    if (!json) {
+      spdlog::error("{}", json.error().message());
+      return kExitInputFailed;
+    }
+    const std::string text = *json + "\n";
     const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
     if (const Status written = writeFileAtomically(options.write_json, {bytes, text.size()});
         !written) {

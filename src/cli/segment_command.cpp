@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
+#include "core/file_identity.hpp"
 #include "io/atomic_file.hpp"
 #include "io/motion_reader.hpp"
 #include "mapping/character_file.hpp"
@@ -98,9 +99,16 @@ int runSegment(const SegmentCommandOptions& options) {
   }
   const fs::path report_path =
       options.report.empty() ? defaultReportPath(options.input) : options.report;
-  std::error_code ignored;
-  if (fs::exists(report_path) && fs::equivalent(report_path, options.input, ignored)) {
-    spdlog::error("{}: the report would overwrite the input", report_path.string());
+  ReadFiles read;
+  read.add(options.input, "the input");
+  if (!options.map_file.empty()) {
+    read.add(options.map_file, "the mapping file");
+  }
+  if (!options.character_file.empty()) {
+    read.add(options.character_file, "the character file");
+  }
+  if (const Status free = read.checkOutput(report_path, "choose another -o/--output path"); !free) {
+    spdlog::error("{}", free.error().message());
     return kExitUsage;
   }
 

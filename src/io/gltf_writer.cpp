@@ -10,6 +10,7 @@
 
 #include "build_config.hpp"
 
+#include "core/file_identity.hpp"
 #include "core/pose.hpp"
 #include "io/atomic_file.hpp"
 #include "io/body_mesh.hpp"
@@ -425,15 +426,6 @@ Result<std::vector<unsigned char>> serialize(tg::Model& model, GltfContainer con
                  std::string("cannot serialize the document (names must be UTF-8): ") + e.what()};
   }
   return bytes;
-}
-
-bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-  std::error_code error;
-  if (std::filesystem::exists(a, error) && std::filesystem::exists(b, error)) {
-    return std::filesystem::equivalent(a, b, error);
-  }
-  return std::filesystem::absolute(a, error).lexically_normal() ==
-         std::filesystem::absolute(b, error).lexically_normal();
 }
 
 } // namespace

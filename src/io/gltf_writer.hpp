@@ -49,9 +49,8 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
                                               const GltfWriteOptions& options);
 
 // Encodes and writes `out` atomically (io/atomic_file.hpp). When `protectedInput` is given and
-// names the same file as `out` (std::filesystem::equivalent when both exist, else equal
-// normalized absolute paths), nothing is written and the error says so: an input is never
-// overwritten.
+// names the same file as `out` (core/file_identity.hpp), nothing is written and the error says
+// so: an input is never overwritten.
 Status writeGltf(const std::filesystem::path& out, const std::vector<Clip>& clips,
                  const GltfSource* source, const GltfWriteOptions& options,
                  const std::filesystem::path* protectedInput = nullptr);

@@ -140,6 +140,27 @@ Result<ConvertPlan> planConvert(const ConvertOptions& options) {
   return plan;
 }
 
+// Every file besides the inputs that the run reads: no output may replace one.
+ReadFiles configurationFiles(const ConvertOptions& options, const ConvertPlan& plan,
+                             const InputList& inputs) {
+  ReadFiles read;
+  for (const EmotionChoice& emotion : plan.emotions) {
+    if (!emotion.profile.file.empty()) {
+      read.add(emotion.profile.file, "the emotion profile");
+    }
+  }
+  if (!options.map_file.empty()) {
+    read.add(options.map_file, "the mapping file");
+  }
+  if (!options.character_file.empty()) {
+    read.add(options.character_file, "the character file");
+  }
+  for (const fs::path& list : inputs.lists) {
+    read.add(list, "the input list");
+  }
+  return read;
+}
+
 } // namespace
 
 ConvertOutcome runConvert(const ConvertOptions& options, std::istream& standardInput,
@@ -177,7 +198,9 @@ ConvertOutcome runConvert(const ConvertOptions& options, std::istream& standardI
     outputs.push_back(
         outputPathsFor(input, emotionNames, extensionOf(containerFor(input, *plan)), naming));
   }
-  if (Status checked = checkOutputPlan(inputs->files, outputs); !checked) {
+  if (Status checked =
+          checkOutputPlan(inputs->files, outputs, configurationFiles(options, *plan, *inputs));
+      !checked) {
     outcome.usage_error = checked.error();
     return outcome;
   }

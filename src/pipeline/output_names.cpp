@@ -2,13 +2,9 @@
 
 #include <array>
 #include <map>
-#include <optional>
-#include <set>
 #include <string_view>
 #include <system_error>
 #include <utility>
-
-#include <sys/stat.h>
 
 namespace emotionize {
 namespace {
@@ -16,22 +12,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::array<std::string_view, 3> kPlaceholders = {"{stem}", "{emotion}", "{ext}"};
-
-// One spelling per file: absolute and normalized, so "a/../b.glb" and "b.glb" collide.
-std::string pathKey(const fs::path& path) {
-  std::error_code error;
-  fs::path canonical = fs::weakly_canonical(path, error);
-  return (error ? fs::absolute(path).lexically_normal() : canonical).generic_string();
-}
-
-// Device and inode of an existing file, so a hard or symbolic link to an input is caught.
-std::optional<std::pair<dev_t, ino_t>> fileIdentity(const fs::path& path) {
-  struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) {
-    return std::nullopt;
-  }
-  return std::make_pair(info.st_dev, info.st_ino);
-}
 
 } // namespace
 
@@ -101,32 +81,23 @@ OutputPaths outputPathsFor(const fs::path& input, const std::vector<std::string>
   return paths;
 }
 
-Status checkOutputPlan(const std::vector<fs::path>& inputs,
-                       const std::vector<OutputPaths>& outputs) {
-  std::map<std::string, fs::path> inputByKey;
-  std::map<std::pair<dev_t, ino_t>, fs::path> inputById;
+Status checkOutputPlan(const std::vector<fs::path>& inputs, const std::vector<OutputPaths>& outputs,
+                       const ReadFiles& configuration) {
+  ReadFiles read = configuration;
   for (const fs::path& input : inputs) {
-    inputByKey.emplace(pathKey(input), input);
-    if (auto id = fileIdentity(input)) {
-      inputById.emplace(*id, input);
-    }
+    read.add(input, "the input");
   }
   std::map<std::string, std::pair<fs::path, fs::path>> owner; // output key -> (output, input)
   for (std::size_t i = 0; i < outputs.size() && i < inputs.size(); ++i) {
     std::vector<fs::path> all = outputs[i].variants;
     all.push_back(outputs[i].report);
     for (const fs::path& output : all) {
-      const std::string key = pathKey(output);
-      auto input = inputByKey.find(key);
-      std::optional<std::pair<dev_t, ino_t>> id = fileIdentity(output);
-      auto linked = id ? inputById.find(*id) : inputById.end();
-      if (input != inputByKey.end() || linked != inputById.end()) {
-        const fs::path& victim = input != inputByKey.end() ? input->second : linked->second;
-        return Error{output.string(), "this output of " + inputs[i].string() +
-                                          " would overwrite the input " + victim.string() +
+      if (const ReadFiles::Entry* victim = read.find(output)) {
+        return Error{output.string(), "this output of " + inputs[i].string() + " would overwrite " +
+                                          victim->role + " " + victim->path.string() +
                                           "; choose another --name-pattern or -o/--out-dir"};
       }
-      auto [it, inserted] = owner.emplace(key, std::make_pair(output, inputs[i]));
+      auto [it, inserted] = owner.emplace(pathKey(output), std::make_pair(output, inputs[i]));
       if (!inserted) {
         return Error{output.string(),
                      "two outputs would share this path (from " + it->second.second.string() +

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_identity.hpp"
 #include "core/result.hpp"
 
 namespace emotionize {
@@ -37,9 +38,12 @@ struct OutputPaths {
                                          const std::vector<std::string>& emotions,
                                          const std::string& extension, const OutputNaming& naming);
 
-// An error when an output would overwrite any input of the batch (same path, or the same
-// file through a link) or two outputs of the batch would share a path; the message names both.
+// An error when an output would overwrite any input of the batch or any other file the run
+// reads (`configuration`: profiles, mapping and character files, lists; same file as decided
+// by core/file_identity.hpp), or two outputs of the batch would share a path; the message names
+// both.
 [[nodiscard]] Status checkOutputPlan(const std::vector<std::filesystem::path>& inputs,
-                                     const std::vector<OutputPaths>& outputs);
+                                     const std::vector<OutputPaths>& outputs,
+                                     const ReadFiles& configuration = ReadFiles{});
 
 } // namespace emotionize

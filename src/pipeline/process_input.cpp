@@ -7,6 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/file_identity.hpp"
 #include "emotion/measure.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gltf_source.hpp"
@@ -113,6 +114,23 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
   return clips;
 }
 
+// The files a glTF names (buffers, images) are known once it is read; checked before any write.
+Status checkExternalFiles(const MotionFile& file, const OutputPaths& outputs) {
+  ReadFiles read;
+  for (const fs::path& external : file.external_files) {
+    read.add(external, "a buffer or image file of " + file.path.string());
+  }
+  std::vector<fs::path> all = outputs.variants;
+  all.push_back(outputs.report);
+  for (const fs::path& output : all) {
+    if (Status free = read.checkOutput(output, "choose another --name-pattern or -o/--out-dir");
+        !free) {
+      return free;
+    }
+  }
+  return {};
+}
+
 } // namespace
 
 FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
@@ -126,6 +144,9 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   }
   if (file->clips.empty()) {
     return inputFailed(input.string() + ": the file holds no animation");
+  }
+  if (Status free = checkExternalFiles(*file, outputs); !free) {
+    return inputFailed(free.error().message());
   }
 
   std::vector<AnimationWork> work;

@@ -82,7 +82,9 @@ ordered_json buildReport(const std::filesystem::path& input, const ordered_json&
 std::string formatReport(const ordered_json& report) {
   ordered_json copy = report;
   roundNumbers(copy);
-  return copy.dump(2) + "\n";
+  // Joint and clip names come from input files as any bytes; the report shows what is not
+  // UTF-8 as U+FFFD rather than fail.
+  return copy.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 } // namespace emotionize

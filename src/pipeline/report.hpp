@@ -14,8 +14,8 @@
 // formatReport gives the text that is written: two-space indentation, keys in the order above
 // (insertion order, never sorted), every non-integer number rounded to 6 significant digits
 // (printed in the shortest form that reads back as that rounded value), integers as integers,
-// and a final newline. The same document always gives the same bytes, so golden files diff
-// cleanly.
+// and a final newline; bytes of names that are not UTF-8 become U+FFFD. The same document always
+// gives the same bytes, so golden files diff cleanly.
 
 #include <filesystem>
 #include <string>
