@@ -105,7 +105,10 @@ CommandAction addConvertCommand(CLI::App& app) {
     if (state->list_emotions) {
       return listEmotions();
     }
-    installInterruptHandling();
+    if (!installInterruptHandling()) {
+      spdlog::warn("cannot start the interrupt handler thread; SIGINT and SIGTERM stop the run "
+                   "at once");
+    }
     ProgressStyle progress = ProgressStyle::lines;
     if (verbosity == Verbosity::quiet) {
       progress = ProgressStyle::silent;
@@ -117,6 +120,7 @@ CommandAction addConvertCommand(CLI::App& app) {
     if (outcome.usage_error) {
       spdlog::error("{}", outcome.usage_error->message());
     }
+    endIfInterrupted(); // an interrupted run ends by its signal, not with a code of its own
     return exitCodeFor(outcome);
   };
 }

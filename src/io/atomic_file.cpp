@@ -8,6 +8,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "io/stale_temporaries.hpp"
+
 namespace emotionize {
 namespace {
 
@@ -44,11 +46,11 @@ fs::path folderOf(const fs::path& path) {
   return path.has_parent_path() ? path.parent_path() : fs::path(".");
 }
 
-// A name in the target's folder that no other writer (thread or process) picks at the same time.
+// A name in the target's folder that no other writer (thread or process) picks at the same time,
+// short whatever the output's name (io/stale_temporaries.hpp).
 fs::path temporaryName(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
-  return folderOf(path) / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                           "-" + std::to_string(counter++));
+  return folderOf(path) / temporaryFileName(counter++);
 }
 
 Status writeAll(int fd, std::span<const unsigned char> bytes, const fs::path& path) {
@@ -83,6 +85,7 @@ Status writeFileAtomically(const fs::path& path, std::span<const unsigned char> 
     return Error{path.string(), "expected a file path, got a folder"};
   }
   const fs::path folder = folderOf(path);
+  removeStaleTemporariesOnce(folder);
   const fs::path temporary = temporaryName(path);
 
   bool anonymous = true;

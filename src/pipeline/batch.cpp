@@ -4,7 +4,10 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
+
+#include <spdlog/spdlog.h>
 
 #include "pipeline/interrupt.hpp"
 
@@ -52,7 +55,15 @@ BatchResult runBatch(const std::vector<std::filesystem::path>& inputs, int jobs,
   }
   std::vector<std::thread> threads;
   for (int w = 0; w < workers; ++w) {
-    threads.emplace_back(worker);
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error& e) { // a task limit: go on with the workers there are
+      spdlog::warn("started {} of {} parallel jobs: {}", threads.size(), workers, e.what());
+      break;
+    }
+  }
+  if (threads.empty()) {
+    worker();
   }
   for (std::thread& thread : threads) {
     thread.join();

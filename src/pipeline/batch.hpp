@@ -2,7 +2,9 @@
 // Runs one job per input file on a pool of worker threads. Every file is independent: a job
 // that fails (or throws) costs only its own file. Outcomes are stored by input index, so the
 // summary and every output are the same whatever the number of workers. After an interrupt
-// (pipeline/interrupt.hpp) no further file is started.
+// (pipeline/interrupt.hpp) no further file is started. When fewer threads can be started than
+// asked (a task limit), the batch runs on those it got, or on the calling thread, and logs a
+// warning.
 
 #include <cstddef>
 #include <filesystem>

@@ -3,7 +3,10 @@
 #include <atomic>
 #include <csignal>
 #include <shared_mutex>
+#include <system_error>
 #include <thread>
+
+#include <unistd.h>
 
 #include <pthread.h>
 
@@ -40,10 +43,28 @@ void handleInterrupts() {
 
 } // namespace
 
-void installInterruptHandling() {
+bool installInterruptHandling() {
   const sigset_t set = interruptSignals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::thread(handleInterrupts).detach();
+  try {
+    std::thread(handleInterrupts).detach();
+  } catch (const std::system_error&) { // no thread to spare (a task limit): default actions
+    pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+    return false;
+  }
+  return true;
+}
+
+void endIfInterrupted() {
+  sigset_t pending;
+  sigemptyset(&pending);
+  sigpending(&pending);
+  if (!g_interrupted && sigismember(&pending, SIGINT) == 0 && sigismember(&pending, SIGTERM) == 0) {
+    return;
+  }
+  for (;;) { // the handler thread ends the process once the writes in flight are done
+    pause();
+  }
 }
 
 bool interruptRequested() {

@@ -15,7 +15,15 @@ namespace emotionize {
 
 // Blocks SIGINT and SIGTERM in the calling thread (and so in every thread created after it)
 // and starts the thread that handles them. Call once, from main, before starting workers.
-void installInterruptHandling();
+// False when no thread could be started (a task limit): the signals then keep their default
+// action (the process ends at once; a temporary named in that instant is removed by the next
+// run, io/stale_temporaries.hpp).
+bool installInterruptHandling();
+
+// Call before returning the exit code: when SIGINT or SIGTERM arrived (or is pending), waits
+// for the handler thread to end the process by that signal, so an interrupted run always ends
+// as killed by it (a shell shows 130 for SIGINT, 143 for SIGTERM), never with a code of its own.
+void endIfInterrupted();
 
 // True once SIGINT or SIGTERM arrived (always false without installInterruptHandling()).
 [[nodiscard]] bool interruptRequested();

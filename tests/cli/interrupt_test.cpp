@@ -2,8 +2,8 @@
 // SIGTERM (and SIGINT) are handled: no new write starts, writes in flight finish, then the
 // process ends as killed by the signal, leaving only complete files and no temporary ones.
 // SIGKILL cannot be handled: a write in flight may then leave its temporary file, but only
-// under the writer's temporary name (".<name>.tmp-<pid>-<n>", usually not even that, since
-// writes go to an unnamed O_TMPFILE), never under a final output name, because a final name
+// under the writer's temporary name (".emotionize-<host>-<pid>-<n>.tmp", usually not even that,
+// since writes go to an unnamed O_TMPFILE), never under a final output name, because a final name
 // only ever appears by rename of a complete file.
 
 #include <fcntl.h>
@@ -110,7 +110,7 @@ TEST_F(InterruptTest, SigkillLeavesNoPartialFileUnderAFinalName) {
   expectOnlyCompleteFiles();
   for (const std::string& name : fileNames(scratch_ / "out", true)) {
     if (name.front() == '.') {
-      EXPECT_NE(name.find(".tmp-"), std::string::npos) << "unexpected hidden file: " << name;
+      EXPECT_EQ(name.rfind(".emotionize-", 0), 0U) << "unexpected hidden file: " << name;
     }
   }
 }
