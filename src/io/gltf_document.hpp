@@ -7,6 +7,7 @@
 // the accessors inside stay aligned); animation and skin data views carry no target and no
 // byteStride; vertex attribute views target ARRAY_BUFFER and index views ELEMENT_ARRAY_BUFFER.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -32,8 +33,14 @@ public:
   // Appends bytes as a new buffer view of buffer 0 and returns the view's index.
   int addView(std::span<const unsigned char> bytes, int target = 0);
 
-  // Room for `bytes` more bytes, so that appending them moves nothing already written.
-  void reserve(size_t bytes) { bytes_.reserve(bytes_.size() + bytes); }
+  // Room for `bytes` more bytes, so that appending them moves nothing already written; grows
+  // geometrically, since reserving exactly size() + bytes once per animation would copy the
+  // whole buffer each time (quadratic in the animation count).
+  void reserve(size_t bytes) {
+    if (bytes_.size() + bytes > bytes_.capacity()) {
+      bytes_.reserve(std::max(bytes_.size() + bytes, 2 * bytes_.capacity()));
+    }
+  }
 
   // Float accessors of `type` (TINYGLTF_TYPE_SCALAR, VEC3, VEC4, MAT4), each in its own view.
   int addFloats(std::span<const float> values, int type, Bounds bounds, int target = 0);

@@ -329,12 +329,19 @@ private:
     return {};
   }
 
-  // Every node has at most one parent and every node is reachable from a root.
-  Status hierarchy() const {
-    std::vector<int> parent(m_.nodes.size(), -1);
+  // Every node has at most one parent and every node is reachable from a root. Fills parent_
+  // for scene(). Checks child indices itself rather than rely on node() having run first.
+  Status hierarchy() {
+    std::vector<int>& parent = parent_;
+    parent.assign(m_.nodes.size(), -1);
     for (std::size_t i = 0; i < m_.nodes.size(); ++i) {
       const std::vector<int>& children = m_.nodes[i].children;
       for (std::size_t k = 0; k < children.size(); ++k) {
+        if (Status s =
+                index(at(at("nodes", i) + ".children", k), children[k], m_.nodes.size(), "node");
+            !s) {
+          return s;
+        }
         int& p = parent[children[k]];
         if (p != -1) {
           return fail(at(at("nodes", i) + ".children", k),
@@ -366,7 +373,8 @@ private:
     return {};
   }
 
-  // A scene lists root nodes (each node belongs to at most one tree).
+  // A scene lists root nodes (each node belongs to at most one tree); uses hierarchy()'s
+  // parents, so the check is linear in the scene's nodes.
   Status scene(std::size_t i) const {
     const std::vector<int>& nodes = m_.scenes[i].nodes;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
@@ -374,12 +382,9 @@ private:
       if (Status s = index(path, nodes[k], m_.nodes.size(), "node"); !s) {
         return s;
       }
-      for (std::size_t n = 0; n < m_.nodes.size(); ++n) {
-        const std::vector<int>& children = m_.nodes[n].children;
-        if (std::find(children.begin(), children.end(), nodes[k]) != children.end()) {
-          return fail(path, "node " + std::to_string(nodes[k]) + " is a child of node " +
-                                std::to_string(n) + "; a scene lists root nodes");
-        }
+      if (const int parent = parent_[nodes[k]]; parent != -1) {
+        return fail(path, "node " + std::to_string(nodes[k]) + " is a child of node " +
+                              std::to_string(parent) + "; a scene lists root nodes");
       }
     }
     return {};
@@ -536,6 +541,7 @@ private:
 
   const tinygltf::Model& m_;
   const std::string& file_;
+  std::vector<int> parent_; // of each node, -1 for roots; filled by hierarchy()
 };
 
 } // namespace
