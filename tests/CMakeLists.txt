@@ -38,3 +38,14 @@ foreach(source IN LISTS test_sources)
   endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endforeach()
+
+# Hostile inputs and environments (issue 16): tests/hostile/hostile_inputs.py generates each
+# class's inputs in a scratch folder and runs the executable on them (nothing is committed).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(class IN ITEMS numbers exceptions nesting files overwrite environment task_limit sigkill
+                       gltf_rules)
+  add_test(NAME hostile.${class}
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.py"
+            "$<TARGET_FILE:emotionize>" "${PROJECT_SOURCE_DIR}" ${class})
+  set_tests_properties(hostile.${class} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()
