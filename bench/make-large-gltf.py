@@ -5,8 +5,8 @@
                                               sharing its accessors
     make-large-gltf.py nodes N OUT.gltf        the wave plus N empty nodes, each a scene root
 
-Work per animation, node or channel must be linear: a run on 10 N of them may take about 10
-times as long as on N (bench/run-benchmarks compares the two in the same run).
+Work per animation, node or channel must be linear: a run on 2 N of them may take about twice
+as long as on N (bench/run-benchmarks compares the two in the same run).
 """
 
 import copy
