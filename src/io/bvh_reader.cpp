@@ -14,16 +14,15 @@
 #include <vector>
 
 #include "core/pose.hpp"
+#include "io/bvh_layout.hpp"
 #include "io/bvh_lexer.hpp"
 
 namespace emotionize {
 
 namespace {
 
-enum class Channel { xPosition, yPosition, zPosition, xRotation, yRotation, zRotation };
-
-constexpr std::array<std::string_view, 6> kChannelNames = {"Xposition", "Yposition", "Zposition",
-                                                           "Xrotation", "Yrotation", "Zrotation"};
+using Channel = BvhChannel;
+constexpr const auto& kChannelNames = kBvhChannelNames;
 constexpr long long kMaxChannelsPerJoint = 6;
 // The most joint transforms one clip may hold (670 MB, as for glTF): beyond that a file is
 // refused rather than exhausting memory.
@@ -38,6 +37,7 @@ struct BvhJoint {
   glm::dvec3 offset{0.0};
   std::vector<Channel> channels;
   int first_channel = 0; // index of its first value in a frame line
+  bool is_end_site = false;
 };
 
 struct BvhHierarchy {
@@ -120,6 +120,7 @@ private:
   Status openJoint(int parent, bool endSite, std::vector<int>& open) {
     BvhJoint joint;
     joint.parent = parent;
+    joint.is_end_site = endSite;
     if (!endSite) {
       const std::string_view name = lex_.restOfLine();
       if (name.empty()) {
@@ -380,8 +381,9 @@ bool sameValues(const double* now, const double* before, size_t count) {
 // applied in the same order). A joint whose values repeat those of the previous frame (fingers,
 // End Sites, unused joints) gets the previous frame's transform: jointTransform is a function of
 // the values, and aligning q with a reference that is q or -q returns the reference.
+// firstValues receives frame 0's values.
 Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHeader& header,
-                   double scale, Clip& clip) {
+                   double scale, Clip& clip, std::vector<double>& firstValues) {
   const std::vector<BvhJoint>& joints = hierarchy.joints;
   const auto channels = static_cast<size_t>(hierarchy.channel_count);
   const std::string declared = std::to_string(header.frame_count) +
@@ -425,12 +427,33 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
       clip.frames.push_back(now);
     }
     std::copy(values, values + channels, previous.begin());
+    if (frame == 0) {
+      firstValues = previous;
+    }
     ++frame;
   }
   if (frame != header.frame_count) {
     return lex.error("expected " + declared + ", found " + std::to_string(frame));
   }
   return {};
+}
+
+// What a BVH writer needs to reproduce the file (io/bvh_layout.hpp).
+std::shared_ptr<const BvhLayout> layoutOf(const BvhHierarchy& hierarchy, double scale,
+                                          const std::vector<double>& firstValues) {
+  auto layout = std::make_shared<BvhLayout>();
+  layout->scale_to_metres = scale;
+  for (const BvhJoint& joint : hierarchy.joints) {
+    layout->channels.push_back(joint.channels);
+    layout->end_site.push_back(joint.is_end_site);
+    std::vector<double>& angles = layout->first_angles_deg.emplace_back();
+    for (size_t i = 0; i < joint.channels.size(); ++i) {
+      if (joint.channels[i] >= Channel::xRotation) {
+        angles.push_back(firstValues[joint.first_channel + i]);
+      }
+    }
+  }
+  return layout;
 }
 
 } // namespace
@@ -461,7 +484,9 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   for (Transform& rest : clip.skeleton.rest) {
     rest.translation *= static_cast<float>(units.scale);
   }
-  if (Status status = parseFrames(lex, *hierarchy, *header, units.scale, clip); !status) {
+  std::vector<double> firstValues;
+  if (Status status = parseFrames(lex, *hierarchy, *header, units.scale, clip, firstValues);
+      !status) {
     return status.error();
   }
 
@@ -469,6 +494,9 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   file.path = displayName;
   file.format = MotionFormat::bvh;
   file.clips.push_back(std::move(clip));
+  file.clip_names.emplace_back(); // BVH names no animation
+  file.up_axis_declared = false;
+  file.bvh = layoutOf(*hierarchy, units.scale, firstValues);
   file.notes.push_back(units.note);
   if (header->fps != 1.0 / header->frame_time_s) {
     file.notes.push_back("frame time " + formatNumber(header->frame_time_s, 7) + " s is " +

@@ -13,7 +13,11 @@
 // translation (OFFSET or position channels) + rotation, unit scale. fps = 1 / Frame Time,
 // rounded to the nearest integer when within 1e-3 of it (0.0333333 s -> 30 fps), otherwise
 // kept exact. Rotations are made hemisphere-continuous; the clip passes Clip::validate().
-// Axes: BVH is +Y up and right-handed like glTF, so no axis change.
+// Axes: BVH is right-handed like glTF but declares no up axis (most files are +Y up, Blender-
+// and FAIR-made ones +Z up). The reader keeps the file's axes and sets
+// MotionFile::up_axis_declared = false, so the pipeline turns the character upright
+// (pipeline/upright.hpp). MotionFile::bvh keeps the channel layout, End Sites and the unit
+// scale for a BVH output (io/bvh_writer.hpp); clip_names holds one "" (BVH names no animation).
 //
 // Units: the rest skeleton's height is the largest extent of its joint positions' bounding box
 // (the largest, not the vertical one, because many rest poses are not upright: the Bandai

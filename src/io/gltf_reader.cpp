@@ -307,6 +307,7 @@ Result<MotionFile> readGltf(const std::filesystem::path& path) {
       return clip.error();
     }
     out.clips.push_back(std::move(clip->clip));
+    out.clip_names.push_back(model.animations[a].name);
     out.notes.push_back(std::move(clip->note));
   }
   out.gltf = std::move(source);
