@@ -22,11 +22,15 @@ void perpendicularBasis(const glm::vec3& axis, glm::vec3& u, glm::vec3& v) {
   v = glm::cross(axis, u);
 }
 
-void addCapsule(BodyMesh& mesh, const glm::vec3& head, const glm::vec3& tail, std::uint16_t joint) {
+float boneRadius(float length) {
+  return std::clamp(0.12F * length, 0.005F, 0.05F);
+}
+
+void addCapsule(BodyMesh& mesh, const glm::vec3& head, const glm::vec3& tail, float radius,
+                std::uint16_t joint) {
   const glm::vec3 bone = tail - head;
   const float length = glm::length(bone);
   const glm::vec3 axis = bone / length;
-  const float radius = std::clamp(0.12F * length, 0.005F, 0.05F);
   glm::vec3 u;
   glm::vec3 v;
   perpendicularBasis(axis, u, v);
@@ -80,10 +84,14 @@ bool keepsItsOffset(const Skeleton& skeleton, std::span<const Clip> clips, int j
 } // namespace
 
 BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips,
-                       const std::vector<bool>& keptOffsets) {
+                       const BodyProportions& proportions, const std::vector<bool>& keptOffsets) {
   std::vector<Transform> model;
   localToModel(skeleton, skeleton.rest, model);
+  const float height =
+      proportions.height_m > 0.0F ? proportions.height_m : restPoseExtent(skeleton);
+  const float minLength = kMinCapsuleFraction * height;
   BodyMesh mesh;
+  std::vector<bool> carriesBone(skeleton.size(), false);
   for (int joint = 0; joint < skeleton.size(); ++joint) {
     const int parent = skeleton.parents[joint];
     if (parent < 0) {
@@ -91,11 +99,28 @@ BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips,
     }
     const glm::vec3 head = model[parent].translation;
     const glm::vec3 tail = model[joint].translation;
+    const float length = glm::length(tail - head);
     const bool known = static_cast<size_t>(joint) < keptOffsets.size() && keptOffsets[joint];
-    if (glm::length(tail - head) > kMinBoneLength_m &&
-        (known || keepsItsOffset(skeleton, clips, joint))) {
-      addCapsule(mesh, head, tail, static_cast<std::uint16_t>(parent));
+    if (length > kMinBoneLength_m && (known || keepsItsOffset(skeleton, clips, joint))) {
+      const float drawn = std::max(length, minLength);
+      addCapsule(mesh, head, head + (tail - head) * (drawn / length), boneRadius(drawn),
+                 static_cast<std::uint16_t>(parent));
+      carriesBone[parent] = true;
     }
+  }
+  for (const BodyTip& tip : proportions.tips) {
+    if (tip.joint < 0 || tip.joint >= skeleton.size() || carriesBone[tip.joint]) {
+      continue;
+    }
+    const int parent = skeleton.parents[tip.joint];
+    const glm::vec3 base = model[tip.joint].translation;
+    const glm::vec3 along = parent < 0 ? glm::vec3(0.0F) : base - model[parent].translation;
+    if (glm::length(along) <= kMinBoneLength_m) {
+      continue; // no direction to grow in
+    }
+    const float length = std::max(tip.length_m, minLength);
+    addCapsule(mesh, base, base + glm::normalize(along) * length, tip.radius_m,
+               static_cast<std::uint16_t>(tip.joint));
   }
   return mesh;
 }

@@ -5,9 +5,15 @@
 // A bone is a joint with a parent whose rest position lies more than 1 cm from the parent's,
 // and whose offset from the parent stays within 1 cm of the rest offset in every frame of every
 // clip (a root-to-hips link whose hips carry the root motion is no rigid bone). Its capsule runs
-// from the parent's position to the joint's, has a radius proportional to its length (clamped to
-// 0.5..5 cm), and is skinned rigidly (weight 1) to the parent joint, which is the joint that
-// carries the bone's rotation. Space: model space of the rest pose (the bind pose), metres, +Y up.
+// from the parent's position towards the joint's, at least kMinCapsuleFraction of the body
+// height long (a shorter bone's capsule reaches past the joint), has a radius proportional to
+// its length (clamped to 0.5..5 cm), and is skinned rigidly (weight 1) to the parent joint,
+// which is the joint that carries the bone's rotation.
+// Tips (BodyProportions::tips) give the joints that end the body a part of their own where no
+// bone starts at them (the Bandai Namco rigs' head, hands and toes end in zero-length End
+// Sites): a capsule of the given length and radius from the joint onwards, along the bone from
+// its parent into it, skinned to the joint. Space: model space of the rest pose (the bind
+// pose), metres, +Y up.
 // Triangles wind counter-clockwise seen from outside; normals are unit length and point outwards.
 
 #include <cstdint>
@@ -28,11 +34,25 @@ struct BodyMesh {
   std::vector<std::uint32_t> indices; // three per triangle
 };
 
-// Bones of `skeleton`, whose motion the clips give (every clip has this skeleton). Empty when
-// there is no bone. keptOffsets[j] (when given) tells that the caller already knows joint j's
-// offset stays within 1 cm of its rest offset in every frame of every clip, so the frames are
-// not searched again for it.
+inline constexpr float kMinCapsuleFraction = 0.02F;
+
+struct BodyTip {
+  int joint = -1;
+  float length_m = 0.0F;
+  float radius_m = 0.0F;
+};
+
+struct BodyProportions {
+  float height_m = 0.0F;     // 0 = the rest skeleton's largest extent
+  std::vector<BodyTip> tips; // see above
+};
+
+// Bones of `skeleton`, whose motion the clips give (every clip has this skeleton), and the
+// tips. Empty when there is no bone. keptOffsets[j] (when given) tells that the caller already
+// knows joint j's offset stays within 1 cm of its rest offset in every frame of every clip, so the
+// frames are not searched again for it.
 [[nodiscard]] BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips,
+                                     const BodyProportions& proportions = {},
                                      const std::vector<bool>& keptOffsets = {});
 
 } // namespace emotionize

@@ -113,16 +113,22 @@ bool holdsDataOutsideViews(const tg::Model& model) {
   return usesAny(model, std::array{"EXT_meshopt_compression", "KHR_meshopt_compression"});
 }
 
-// The source animation clip `name` came from: by name, else by the reader's "animation<k>".
+// The source animation clip `name` came from: by name, else by the reader's "animation<k>"; the
+// first not yet taken, else (several clips made from one animation, as --combine writes) the
+// first.
 int matchingAnimation(const std::vector<tg::Animation>& animations, const std::string& name,
                       const std::vector<bool>& taken) {
+  int first = -1;
   for (size_t k = 0; k < animations.size(); ++k) {
     const std::string& own = animations[k].name;
-    if (!taken[k] && (own == name || (own.empty() && name == "animation" + std::to_string(k)))) {
-      return static_cast<int>(k);
+    if (own == name || (own.empty() && name == "animation" + std::to_string(k))) {
+      if (!taken[k]) {
+        return static_cast<int>(k);
+      }
+      first = first < 0 ? static_cast<int>(k) : first;
     }
   }
-  return -1;
+  return first;
 }
 
 void keepWeightsChannels(const tg::Animation& from, tg::Animation& to) {

@@ -5,7 +5,8 @@
 // rewriteSourceDocument copies source.model into buffer.model() and:
 // - takes its animations out; for clip i it keeps the morph-target "weights" channels of the
 //   source animation named clip.name (an unnamed source animation k is matched by the reader's
-//   name "animation<k>"), since a Clip carries no weights; when the clip no longer spans the
+//   name "animation<k>"; several clips of one name share the animation, as the first not yet
+//   taken and then the first), since a Clip carries no weights; when the clip no longer spans the
 //   source animation's keys (a time warp), their key times are stretched linearly onto the
 //   clip's span, so they start and end with it; the source animation's extras and extensions
 //   are kept too;

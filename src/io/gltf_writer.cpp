@@ -287,10 +287,11 @@ void addBodyMesh(tg::Model& model, GltfBuffer& buffer, const BodyMesh& body, int
 }
 
 // One skin per root of the skeleton (a skin's joints must share a root) over that root's
-// joints, and unless !bodyMesh the part of the body those joints carry. tracks[i] are clip i's
-// moving tracks.
+// joints, and unless !options.body_mesh the part of the body those joints carry. tracks[i] are clip
+// i's moving tracks.
 void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Clip>& clips,
-                     const std::vector<std::vector<Track>>& tracks, bool bodyMesh) {
+                     const std::vector<std::vector<Track>>& tracks,
+                     const GltfWriteOptions& options) {
   const Skeleton& skeleton = clips[0].skeleton;
   std::vector<Transform> modelRest;
   localToModel(skeleton, skeleton.rest, modelRest);
@@ -305,8 +306,8 @@ void addSkinsAndBody(tg::Model& model, GltfBuffer& buffer, const std::vector<Cli
       }
     }
   }
-  const BodyMesh body = bodyMesh && skeleton.size() <= 65536
-                            ? buildBodyMesh(skeleton, clips, keptOffsets)
+  const BodyMesh body = options.body_mesh && skeleton.size() <= 65536
+                            ? buildBodyMesh(skeleton, clips, options.body, keptOffsets)
                             : BodyMesh{};
   const int roots =
       static_cast<int>(std::count(skeleton.parents.begin(), skeleton.parents.end(), -1));
@@ -467,10 +468,15 @@ Result<std::vector<unsigned char>> encodeGltf(const std::vector<Clip>& clips,
     for (size_t i = 0; i < clips.size(); ++i) {
       tracks[i] = movingTracks(model, clips[i], jointNode, animations[i]);
     }
-    addSkinsAndBody(model, buffer, clips, tracks, options.body_mesh);
+    addSkinsAndBody(model, buffer, clips, tracks, options);
+  }
+  if (!options.animation_names.empty() && options.animation_names.size() != clips.size()) {
+    return Error{"", std::to_string(options.animation_names.size()) + " animation names for " +
+                         std::to_string(clips.size()) + " clips"};
   }
   for (size_t i = 0; i < clips.size(); ++i) {
-    animations[i].name = clips[i].name;
+    animations[i].name =
+        options.animation_names.empty() ? clips[i].name : options.animation_names[i];
     if (source != nullptr) { // after the previous clip's channels rewrote matrix nodes as TRS
       tracks[i] = movingTracks(model, clips[i], jointNode, animations[i]);
     }

@@ -5,8 +5,8 @@
 // With a source document (glTF input, io/gltf_source.hpp) the document is kept whole: scenes,
 // nodes, meshes, skins, materials, textures, images (bytes unchanged), morph targets,
 // extensions, extras and names. Only the animations are replaced, one per clip in order, named
-// after the clip; channel targets are the nodes the clip's joints came from
-// (source.joint_node). Morph-target "weights" channels of the source animation with the same
+// after the clip (or options.animation_names); channel targets are the nodes the clip's joints came
+// from (source.joint_node). Morph-target "weights" channels of the source animation with the same
 // name are kept, since a Clip does not carry them (stretched onto the clip's time span when a
 // time warp changed it). Accessors and buffer views only the replaced animations used are dropped
 // and all buffers are packed into one; details in io/gltf_source_rewrite.hpp.
@@ -31,6 +31,7 @@
 
 #include "core/clip.hpp"
 #include "core/result.hpp"
+#include "io/body_mesh.hpp"
 
 namespace emotionize {
 
@@ -41,6 +42,11 @@ enum class GltfContainer { gltf, glb };
 struct GltfWriteOptions {
   GltfContainer container = GltfContainer::glb;
   bool body_mesh = true; // BVH input only: write the procedural body
+  // The procedural body's proportions (io/body_mesh.hpp); unset = sized from the skeleton alone.
+  BodyProportions body;
+  // The name of each written animation, one per clip; empty = the clips' names. Clips keep
+  // their input names, which say which source animation (morph weights, extras) each came from.
+  std::vector<std::string> animation_names;
 };
 
 // The encoded file. Errors name the clip (and joint) or the source document's JSON path.

@@ -129,7 +129,7 @@ TEST(GltfWriter, EachRootGetsItsOwnSkinAndBody) {
 
 TEST(GltfWriter, NoMeshOptionWritesTheSkeletonAlone) {
   const Result<tinygltf::Model> model =
-      encodeAndParse({threeJointClip()}, {GltfContainer::glb, false});
+      encodeAndParse({threeJointClip()}, {GltfContainer::glb, false, {}, {}});
   ASSERT_TRUE(model.ok()) << model.error().message();
   EXPECT_EQ(model->nodes.size(), 3U);
   EXPECT_TRUE(model->meshes.empty());
@@ -236,7 +236,7 @@ TEST(GltfWriter, EveryClipBecomesAnAnimation) {
 
 TEST(GltfWriter, GltfContainerEmbedsTheBufferAsDataUri) {
   Result<std::vector<unsigned char>> bytes =
-      encodeGltf({threeJointClip()}, nullptr, {GltfContainer::gltf, true});
+      encodeGltf({threeJointClip()}, nullptr, {GltfContainer::gltf, true, {}, {}});
   ASSERT_TRUE(bytes.ok()) << bytes.error().message();
   const std::string text(bytes->begin(), bytes->end());
   EXPECT_EQ(text.front(), '{');
@@ -372,9 +372,11 @@ TEST(BodyMesh, ALinkWhoseOffsetMovesIsNoBone) {
 TEST(BodyMesh, KeptOffsetsSkipOnlyTheirJointsTest) {
   Clip clip = threeJointClip();
   clip.local(3, 1).translation.y += 0.2F; // spine slides: its link is no bone...
-  const BodyMesh trusted = buildBodyMesh(clip.skeleton, std::span(&clip, 1), {false, true, false});
+  const BodyMesh trusted =
+      buildBodyMesh(clip.skeleton, std::span(&clip, 1), {}, {false, true, false});
   EXPECT_EQ(trusted.positions.size(), 2U * 14U) << "...unless the caller vouches for it";
-  const BodyMesh tested = buildBodyMesh(clip.skeleton, std::span(&clip, 1), {true, false, true});
+  const BodyMesh tested =
+      buildBodyMesh(clip.skeleton, std::span(&clip, 1), {}, {true, false, true});
   ASSERT_EQ(tested.positions.size(), 14U);
   EXPECT_EQ(tested.joints[0], 1);
 }
@@ -536,7 +538,7 @@ TEST_F(GltfWriteFile, WritesAndReplacesAtomicallyLeavingNoTemporaryFile) {
   std::ofstream(out) << "old";
   const fs::path input = folder_ / "walk.bvh";
   ASSERT_TRUE(
-      writeGltf(out, {threeJointClip()}, nullptr, {GltfContainer::gltf, true}, &input).ok());
+      writeGltf(out, {threeJointClip()}, nullptr, {GltfContainer::gltf, true, {}, {}}, &input).ok());
   EXPECT_EQ(contents(out).front(), '{');
   EXPECT_EQ(std::distance(fs::directory_iterator(folder_), fs::directory_iterator()), 1);
 }

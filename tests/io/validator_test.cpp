@@ -121,9 +121,9 @@ TEST(Validator, SyntheticEdgeCasesAreClean) {
     files.push_back(out);
   };
   write("all.glb", {walk, still, pose}, nullptr, {});
-  write("all.gltf", {walk, still, pose}, nullptr, {GltfContainer::gltf, true});
+  write("all.gltf", {walk, still, pose}, nullptr, {GltfContainer::gltf, true, {}, {}});
   write("pose.glb", {pose}, nullptr, {});
-  write("skeleton.glb", {walk}, nullptr, {GltfContainer::glb, false});
+  write("skeleton.glb", {walk}, nullptr, {GltfContainer::glb, false, {}, {}});
   Clip twoRoots = walk;
   twoRoots.skeleton.add("prop", -1, Transform{{1.0F, 0.0F, 0.0F}});
   twoRoots.skeleton.add("prop_tip", 4, Transform{{0.0F, 0.3F, 0.0F}});

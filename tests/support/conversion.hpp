@@ -42,7 +42,7 @@ inline Result<std::filesystem::path> writeMotion(const MotionFile& motion,
       outFolder /
       (motion.path.stem().string() + (container == GltfContainer::glb ? ".glb" : ".gltf"));
   const Status status =
-      writeGltf(out, motion.clips, motion.gltf.get(), {container, true}, &motion.path);
+      writeGltf(out, motion.clips, motion.gltf.get(), {container, true, {}, {}}, &motion.path);
   if (!status.ok()) {
     return status.error();
   }
