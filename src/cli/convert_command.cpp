@@ -77,7 +77,16 @@ CommandAction addConvertCommand(CLI::App& app) {
                  "output file name; placeholders {stem} {emotion} {ext} (the report is "
                  "{stem}.report.json)")
       ->default_val(o.name_pattern);
-  app.add_option("--format", o.format, "glb or gltf (default: same as the input; BVH -> glb)");
+  app.add_option("--format", o.format, "glb, gltf or bvh (default: same as the input; BVH -> glb)");
+  app.add_option("--clip-name", o.clip_name,
+                 "animation names in the outputs; placeholders {name} {emotion} {index} "
+                 "(default: {name}_{emotion}, neutral keeps {name})");
+  app.add_flag("--combine", o.combine,
+               "one {stem}.emotions.{ext} per input: the original animations and every variant");
+  app.add_option("--up", o.up,
+                 "BVH input's up axis: auto (detected from the character), y or z; the clip is "
+                 "turned to +Y up, facing +Z")
+      ->default_val(o.up);
   app.add_flag("!--no-mesh", o.body_mesh, "BVH input: do not add the procedural body mesh");
   app.add_option("--bvh-scale", o.bvh_scale,
                  "BVH units to metres (0.01 for centimetres; default: detected)");

@@ -184,6 +184,7 @@ CharacterFrame measureFrame(const RigView& rig, const RoleAssignments& roles,
   frame.up = axes.up;
   frame.forward = axes.forward;
   frame.right = axes.right;
+  frame.forward_guessed = axes.forward_guessed;
   const float headJoint = glm::dot(rig.position(jointOf(roles, Role::head)), axes.up);
   frame.height_m = headHigh - feetLow;
   // Without a joint above the head (BVH end sites at the head joint, glTF rigs whose head is a

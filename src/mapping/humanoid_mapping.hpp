@@ -28,7 +28,8 @@ struct CharacterFrame {
   glm::vec3 up{0.0F, 1.0F, 0.0F};
   glm::vec3 forward{0.0F, 0.0F, 1.0F};
   glm::vec3 right{-1.0F, 0.0F, 0.0F};
-  float height_m = 1.7F; // floor to top of head
+  float height_m = 1.7F;        // floor to top of head
+  bool forward_guessed = false; // the pose did not show the facing; forward is +Z made level
 };
 
 struct HumanoidMapping {

@@ -10,6 +10,7 @@
 #include "emotion/library.hpp"
 #include "mapping/character_file.hpp"
 #include "mapping/mapping_json.hpp"
+#include "pipeline/animation_names.hpp"
 #include "pipeline/batch.hpp"
 #include "pipeline/convert_plan.hpp"
 #include "pipeline/input_list.hpp"
@@ -97,12 +98,38 @@ Status checkScalars(const ConvertOptions& options, ConvertPlan& plan) {
   }
   plan.read.bvh.scale_to_metres = options.bvh_scale;
   if (options.format == "glb") {
-    plan.container = GltfContainer::glb;
+    plan.format = OutputFormat::glb;
   } else if (options.format == "gltf") {
-    plan.container = GltfContainer::gltf;
+    plan.format = OutputFormat::gltf;
+  } else if (options.format == "bvh") {
+    plan.format = OutputFormat::bvh;
   } else if (!options.format.empty()) {
-    return Error{"--format", "expected glb or gltf, got '" + options.format + "'"};
+    return Error{"--format", "expected glb, gltf or bvh, got '" + options.format + "'"};
   }
+  if (options.up == "auto") {
+    plan.up = UpAxis::detect;
+  } else if (options.up == "y") {
+    plan.up = UpAxis::y;
+  } else if (options.up == "z") {
+    plan.up = UpAxis::z;
+  } else {
+    return Error{"--up", "expected auto, y or z, got '" + options.up + "'"};
+  }
+  if (options.combine && plan.format == OutputFormat::bvh) {
+    return Error{"--combine", "a BVH file holds one animation; --combine needs --format glb or "
+                              "gltf"};
+  }
+  if (options.combine && options.name_pattern != kDefaultNamePattern) {
+    return Error{"--combine", "--combine names its file {stem}.emotions.{ext}; leave out "
+                              "--name-pattern"};
+  }
+  if (!options.clip_name.empty()) {
+    if (Status checked = checkClipNamePattern(options.clip_name); !checked) {
+      return checked.error();
+    }
+  }
+  plan.clip_name = options.clip_name;
+  plan.combine = options.combine;
   plan.body_mesh = options.body_mesh;
   plan.constraints = options.constraints;
   plan.dry_run = options.dry_run;
@@ -171,11 +198,11 @@ ConvertOutcome runConvert(const ConvertOptions& options, std::istream& standardI
   for (const EmotionChoice& emotion : plan->emotions) {
     emotionNames.push_back(emotion.name);
   }
-  const OutputNaming naming{options.name_pattern, options.out_dir};
+  const OutputNaming naming{options.name_pattern, options.out_dir, options.combine};
   std::vector<OutputPaths> outputs;
   for (const fs::path& input : inputs->files) {
     outputs.push_back(
-        outputPathsFor(input, emotionNames, extensionOf(containerFor(input, *plan)), naming));
+        outputPathsFor(input, emotionNames, extensionOf(outputFormatFor(input, *plan)), naming));
   }
   if (Status checked = checkOutputPlan(inputs->files, outputs); !checked) {
     outcome.usage_error = checked.error();

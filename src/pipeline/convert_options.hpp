@@ -21,7 +21,10 @@ struct ConvertOptions {
   std::vector<std::string> skip; // domains to leave out
   std::string out_dir;           // empty = next to each input
   std::string name_pattern = "{stem}.{emotion}.{ext}";
-  std::string format;              // "glb", "gltf" or empty = same as input (BVH -> glb)
+  std::string format;              // "glb", "gltf", "bvh" or empty = same as input (BVH -> glb)
+  std::string up = "auto";         // BVH input's up axis: "auto", "y" or "z"
+  std::string clip_name;           // animation name pattern; empty = "{name}_{emotion}"
+  bool combine = false;            // one {stem}.emotions.{ext} per input with every variant
   bool body_mesh = true;           // BVH input: add the procedural body mesh
   std::optional<double> bvh_scale; // BVH units to metres; unset = detect
   std::string map_file;            // role -> joint JSON

@@ -13,6 +13,7 @@
 #include "io/motion_reader.hpp"
 #include "mapping/character_file.hpp"
 #include "modify/chain.hpp"
+#include "pipeline/upright.hpp"
 
 namespace emotionize {
 
@@ -21,21 +22,26 @@ struct EmotionChoice {
   EmotionProfile profile;
 };
 
+enum class OutputFormat { glb, gltf, bvh };
+
 struct ConvertPlan {
   ReadOptions read;
   MappingOverrides mapping;                            // from --map, else the character file
   std::map<std::string, AnimationSettings> animations; // character file: by name, "*" = all
   std::vector<EmotionChoice> emotions;
   ChainOptions chain;
-  std::optional<GltfContainer> container; // unset = same as the input (BVH -> glb)
+  std::optional<OutputFormat> format; // unset = same as the input (BVH -> glb)
+  UpAxis up = UpAxis::detect;         // inputs without a declared up axis (pipeline/upright.hpp)
+  std::string clip_name;              // --clip-name; empty = the default (animation_names.hpp)
+  bool combine = false;               // every emotion in one file per input
   bool body_mesh = true;
   bool constraints = true;
   bool dry_run = false;
 };
 
-// The container an input's outputs are written in.
-[[nodiscard]] GltfContainer containerFor(const std::filesystem::path& input,
-                                         const ConvertPlan& plan);
-[[nodiscard]] const char* extensionOf(GltfContainer container); // "glb" or "gltf"
+// The format an input's outputs are written in.
+[[nodiscard]] OutputFormat outputFormatFor(const std::filesystem::path& input,
+                                           const ConvertPlan& plan);
+[[nodiscard]] const char* extensionOf(OutputFormat format); // "glb", "gltf" or "bvh"
 
 } // namespace emotionize

@@ -10,12 +10,12 @@
 
 #include <sys/stat.h>
 
+#include "pipeline/name_pattern.hpp"
+
 namespace emotionize {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr std::array<std::string_view, 3> kPlaceholders = {"{stem}", "{emotion}", "{ext}"};
 
 // One spelling per file: absolute and normalized, so "a/../b.glb" and "b.glb" collide.
 std::string pathKey(const fs::path& path) {
@@ -36,57 +36,22 @@ std::optional<std::pair<dev_t, ino_t>> fileIdentity(const fs::path& path) {
 } // namespace
 
 Status checkNamePattern(const std::string& pattern) {
-  const Error bad{"--name-pattern", ""};
-  if (pattern.empty()) {
-    return Error{bad.where, "the name pattern is empty"};
-  }
   if (pattern.find('/') != std::string::npos || pattern.find('\\') != std::string::npos) {
-    return Error{bad.where, "'" + pattern +
-                                "' holds a path separator; a pattern names a file, use "
-                                "-o/--out-dir for the folder"};
+    return Error{"--name-pattern", "'" + pattern +
+                                       "' holds a path separator; a pattern names a file, use "
+                                       "-o/--out-dir for the folder"};
   }
-  for (std::size_t at = 0; at < pattern.size(); ++at) {
-    if (pattern[at] == '}') {
-      return Error{bad.where,
-                   "'" + pattern + "': unmatched '}' at column " + std::to_string(at + 1)};
-    }
-    if (pattern[at] != '{') {
-      continue;
-    }
-    const std::size_t close = pattern.find('}', at);
-    const std::string placeholder =
-        close == std::string::npos ? pattern.substr(at) : pattern.substr(at, close - at + 1);
-    bool known = false;
-    for (std::string_view candidate : kPlaceholders) {
-      known = known || placeholder == candidate;
-    }
-    if (!known) {
-      return Error{bad.where, "'" + pattern + "': unknown placeholder '" + placeholder +
-                                  "' (expected {stem}, {emotion} or {ext})"};
-    }
-    at = close;
-  }
-  return {};
+  constexpr std::array<Placeholder, 3> kKnown = {
+      Placeholder{"{stem}", ""}, Placeholder{"{emotion}", ""}, Placeholder{"{ext}", ""}};
+  return checkPattern(pattern, kKnown, "--name-pattern");
 }
 
 std::string expandNamePattern(const std::string& pattern, const std::string& stem,
                               const std::string& emotion, const std::string& extension) {
-  const std::array<std::string_view, 3> values = {stem, emotion, extension};
-  std::string out;
-  for (std::size_t at = 0; at < pattern.size();) {
-    bool replaced = false;
-    for (std::size_t i = 0; i < kPlaceholders.size() && !replaced; ++i) {
-      if (pattern.compare(at, kPlaceholders[i].size(), kPlaceholders[i]) == 0) {
-        out += values[i];
-        at += kPlaceholders[i].size();
-        replaced = true;
-      }
-    }
-    if (!replaced) {
-      out += pattern[at++];
-    }
-  }
-  return out;
+  const std::array<Placeholder, 3> values = {Placeholder{"{stem}", stem},
+                                             Placeholder{"{emotion}", emotion},
+                                             Placeholder{"{ext}", extension}};
+  return expandPattern(pattern, values);
 }
 
 OutputPaths outputPathsFor(const fs::path& input, const std::vector<std::string>& emotions,
@@ -94,7 +59,10 @@ OutputPaths outputPathsFor(const fs::path& input, const std::vector<std::string>
   const fs::path folder = naming.out_dir.empty() ? input.parent_path() : naming.out_dir;
   const std::string stem = input.stem().string();
   OutputPaths paths;
-  for (const std::string& emotion : emotions) {
+  if (naming.combine) {
+    paths.variants.push_back(folder / (stem + ".emotions." + extension));
+  }
+  for (const std::string& emotion : naming.combine ? std::vector<std::string>{} : emotions) {
     paths.variants.push_back(folder / expandNamePattern(naming.pattern, stem, emotion, extension));
   }
   paths.report = folder / (stem + ".report.json");

@@ -5,6 +5,8 @@
 // without extension), {emotion} (the emotion's name) and {ext} ("glb" or "gltf"); the default
 // is "{stem}.{emotion}.{ext}". The report is "{stem}.report.json". Outputs go next to the
 // input, or into out_dir when set. A pattern is a file name: it cannot hold a path separator.
+// With `combine` (--combine) every emotion goes into one file, "{stem}.emotions.{ext}", the only
+// entry of OutputPaths::variants.
 
 #include <filesystem>
 #include <string>
@@ -19,10 +21,11 @@ inline constexpr const char* kDefaultNamePattern = "{stem}.{emotion}.{ext}";
 struct OutputNaming {
   std::string pattern = kDefaultNamePattern;
   std::filesystem::path out_dir; // empty = next to each input
+  bool combine = false;
 };
 
 struct OutputPaths {
-  std::vector<std::filesystem::path> variants; // one per emotion, in the order given
+  std::vector<std::filesystem::path> variants; // one per emotion, in the order given (combine: one)
   std::filesystem::path report;
 };
 

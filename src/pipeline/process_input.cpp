@@ -1,5 +1,6 @@
 #include "pipeline/process_input.hpp"
 
+#include <iterator>
 #include <optional>
 #include <span>
 #include <string>
@@ -9,11 +10,15 @@
 
 #include "emotion/measure.hpp"
 #include "io/atomic_file.hpp"
+#include "io/bvh_writer.hpp"
 #include "io/gltf_source.hpp"
 #include "mapping/mapping_json.hpp"
 #include "modify/constraints.hpp"
+#include "pipeline/animation_names.hpp"
+#include "pipeline/body_proportions.hpp"
 #include "pipeline/interrupt.hpp"
 #include "pipeline/report.hpp"
+#include "pipeline/upright.hpp"
 #include "segment/segmenter.hpp"
 
 namespace emotionize {
@@ -78,9 +83,10 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
 }
 
 // The variant of every animation for one emotion; its report section goes into `sections`.
+// names[a] is the name animation a's variant gets in `output`.
 Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
                                      const EmotionChoice& emotion, const fs::path& output,
-                                     const ConvertPlan& plan,
+                                     const std::vector<std::string>& names, const ConvertPlan& plan,
                                      std::vector<ReportAnimation>& sections) {
   std::vector<Clip> clips;
   for (std::size_t a = 0; a < work.size(); ++a) {
@@ -96,6 +102,7 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
     }
     nlohmann::ordered_json section;
     section["output"] = output.filename().string(); // beside the report, so it can move
+    section["animation"] = names[a];
     for (const auto& [key, value] : result->report.items()) {
       section[key] = value;
     }
@@ -113,6 +120,34 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
   return clips;
 }
 
+// {name} of every animation of the file (pipeline/animation_names.hpp).
+std::vector<std::string> inputAnimationNames(const MotionFile& file, const fs::path& input) {
+  std::vector<std::string> names;
+  const auto count = static_cast<int>(file.clips.size());
+  for (int a = 0; a < count; ++a) {
+    const std::string own =
+        static_cast<std::size_t>(a) < file.clip_names.size() ? file.clip_names[a] : "";
+    names.push_back(inputAnimationName(own, input.stem().string(), a, count));
+  }
+  return names;
+}
+
+// One output file of `clips`, whose animations are called `names`.
+Result<std::vector<unsigned char>> encodeOutput(OutputFormat format, const std::vector<Clip>& clips,
+                                                const std::vector<std::string>& names,
+                                                const MotionFile& file, GltfWriteOptions options) {
+  if (format == OutputFormat::bvh) {
+    if (clips.size() != 1) {
+      return Error{file.path.string(), "a BVH file holds one animation, this input has " +
+                                           std::to_string(clips.size()) +
+                                           "; write glTF (--format glb) instead"};
+    }
+    return encodeBvh(clips.front(), file.bvh.get());
+  }
+  options.animation_names = names;
+  return encodeGltf(clips, file.gltf.get(), options);
+}
+
 } // namespace
 
 FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
@@ -120,6 +155,10 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   Result<MotionFile> file = readMotionFile(input, plan.read);
   if (!file) {
     return inputFailed(file.error().message());
+  }
+  std::optional<nlohmann::ordered_json> orientation;
+  if (!file->up_axis_declared) {
+    orientation = turnUpright(*file, plan.up, plan.mapping);
   }
   for (const std::string& note : file->notes) {
     spdlog::debug("{}: {}", input.string(), note);
@@ -143,23 +182,59 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
 
   // Everything is computed and encoded before the first write, so a failing emotion or clip
   // leaves no partial set of outputs behind.
-  const GltfWriteOptions writeOptions{containerFor(input, plan), plan.body_mesh};
+  const OutputFormat format = outputFormatFor(input, plan);
+  GltfWriteOptions writeOptions;
+  writeOptions.container = format == OutputFormat::gltf ? GltfContainer::gltf : GltfContainer::glb;
+  writeOptions.body_mesh = plan.body_mesh;
+  writeOptions.body = bodyProportions(work.front().clip->skeleton, work.front().mapping);
+  const std::vector<std::string> inputNames = inputAnimationNames(*file, input);
+  // --combine: the input's animations first, then every emotion's variants.
+  std::vector<Clip> combined = plan.combine ? file->clips : std::vector<Clip>{};
+  std::vector<std::string> combinedNames = plan.combine ? inputNames : std::vector<std::string>{};
   std::vector<std::vector<unsigned char>> encoded;
   for (std::size_t e = 0; e < plan.emotions.size(); ++e) {
-    Result<std::vector<Clip>> clips =
-        applyToAll(work, plan.emotions[e], outputs.variants[e], plan, sections);
+    std::vector<std::string> names;
+    for (std::size_t a = 0; a < work.size(); ++a) {
+      names.push_back(variantAnimationName(plan.clip_name, inputNames[a], plan.emotions[e].name,
+                                           static_cast<int>(a), plan.combine));
+    }
+    Result<std::vector<Clip>> clips = applyToAll(
+        work, plan.emotions[e], outputs.variants[plan.combine ? 0 : e], names, plan, sections);
     if (!clips) {
       return inputFailed(clips.error().message());
     }
+    if (plan.combine) {
+      std::move(clips->begin(), clips->end(), std::back_inserter(combined));
+      combinedNames.insert(combinedNames.end(), names.begin(), names.end());
+      continue;
+    }
     Result<std::vector<unsigned char>> bytes =
-        encodeGltf(clips.value(), file->gltf.get(), writeOptions);
+        encodeOutput(format, clips.value(), names, *file, writeOptions);
     if (!bytes) {
       return inputFailed(bytes.error().message());
     }
     encoded.push_back(std::move(bytes.value()));
   }
-  const std::string report = formatReport(buildReport(
-      input, mappingToJson(work.front().mapping, work.front().clip->skeleton), sections));
+  if (plan.combine) {
+    Result<std::vector<unsigned char>> bytes =
+        encodeOutput(format, combined, combinedNames, *file, writeOptions);
+    if (!bytes) {
+      return inputFailed(bytes.error().message());
+    }
+    encoded.push_back(std::move(bytes.value()));
+  }
+  nlohmann::ordered_json reportJson = buildReport(
+      input, mappingToJson(work.front().mapping, work.front().clip->skeleton), sections);
+  if (orientation) {
+    reportJson["input"]["orientation"] = *orientation;
+  }
+  if (plan.combine) {
+    for (std::size_t a = 0; a < work.size(); ++a) {
+      reportJson["animations"][a]["original"] = {
+          {"output", outputs.variants[0].filename().string()}, {"animation", inputNames[a]}};
+    }
+  }
+  const std::string report = formatReport(reportJson);
 
   FileOutcome outcome;
   if (plan.dry_run) {

@@ -77,7 +77,17 @@ TEST_F(ConvertErrorsTest, OnlyAndSkipExcludeEachOther) {
 }
 
 TEST_F(ConvertErrorsTest, BadFormat) {
-  expectUsageError("--format fbx", "error: --format: expected glb or gltf, got 'fbx'");
+  expectUsageError("--format fbx", "error: --format: expected glb, gltf or bvh, got 'fbx'");
+}
+
+TEST_F(ConvertErrorsTest, BadUpAxisAndCombinations) {
+  expectUsageError("--up x", "error: --up: expected auto, y or z, got 'x'");
+  expectUsageError("--combine --name-pattern '{stem}-{emotion}.{ext}'",
+                   "error: --combine: --combine names its file {stem}.emotions.{ext}; leave out "
+                   "--name-pattern");
+  expectUsageError("--clip-name '{name}_{mood}'",
+                   "error: --clip-name: '{name}_{mood}': unknown placeholder '{mood}' (expected "
+                   "{name}, {emotion} or {index})");
 }
 
 TEST_F(ConvertErrorsTest, BadJobsAndScale) {
