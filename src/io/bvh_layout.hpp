@@ -31,10 +31,17 @@ struct BvhLayout {
   double scale_to_metres = 1.0;
   std::vector<std::vector<BvhChannel>> channels; // per joint, in the file's order
   std::vector<bool> end_site;                    // per joint: written as "End Site"
-  // The first frame's values of each joint's rotation channels, in channel order (degrees): a
-  // rotation has many Euler spellings (angles past 180, the twin solution), and the writer
-  // starts from the one the file used, then follows each track continuously.
-  std::vector<std::vector<double>> first_angles_deg;
+  // Per joint, for each rotation channel in channel order (degrees): its value in the first
+  // frame and the least and greatest value over all frames. A rotation has many Euler spellings
+  // (angles +-360, the twin solution); the writer starts from the one the file used and keeps
+  // each channel in the file's range (a file wrapping at +-180 stays wrapped, one that unwinds
+  // a pirouette to 570 stays unwound).
+  struct AngleTrack {
+    double first = 0.0;
+    double low = 0.0;
+    double high = 0.0;
+  };
+  std::vector<std::vector<AngleTrack>> angles_deg;
 };
 
 } // namespace emotionize

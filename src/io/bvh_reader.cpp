@@ -381,9 +381,16 @@ bool sameValues(const double* now, const double* before, size_t count) {
 // applied in the same order). A joint whose values repeat those of the previous frame (fingers,
 // End Sites, unused joints) gets the previous frame's transform: jointTransform is a function of
 // the values, and aligning q with a reference that is q or -q returns the reference.
-// firstValues receives frame 0's values.
+// Every channel's first value and range, for the layout (io/bvh_layout.hpp).
+struct ChannelStats {
+  std::vector<double> first;
+  std::vector<double> low;
+  std::vector<double> high;
+};
+
+// stats receives every channel's first value and range.
 Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHeader& header,
-                   double scale, Clip& clip, std::vector<double>& firstValues) {
+                   double scale, Clip& clip, ChannelStats& stats) {
   const std::vector<BvhJoint>& joints = hierarchy.joints;
   const auto channels = static_cast<size_t>(hierarchy.channel_count);
   const std::string declared = std::to_string(header.frame_count) +
@@ -428,7 +435,11 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
     }
     std::copy(values, values + channels, previous.begin());
     if (frame == 0) {
-      firstValues = previous;
+      stats.first = stats.low = stats.high = previous;
+    }
+    for (size_t c = 0; c < channels; ++c) {
+      stats.low[c] = std::min(stats.low[c], values[c]);
+      stats.high[c] = std::max(stats.high[c], values[c]);
     }
     ++frame;
   }
@@ -440,16 +451,17 @@ Status parseFrames(BvhLexer& lex, const BvhHierarchy& hierarchy, const MotionHea
 
 // What a BVH writer needs to reproduce the file (io/bvh_layout.hpp).
 std::shared_ptr<const BvhLayout> layoutOf(const BvhHierarchy& hierarchy, double scale,
-                                          const std::vector<double>& firstValues) {
+                                          const ChannelStats& stats) {
   auto layout = std::make_shared<BvhLayout>();
   layout->scale_to_metres = scale;
   for (const BvhJoint& joint : hierarchy.joints) {
     layout->channels.push_back(joint.channels);
     layout->end_site.push_back(joint.is_end_site);
-    std::vector<double>& angles = layout->first_angles_deg.emplace_back();
+    std::vector<BvhLayout::AngleTrack>& angles = layout->angles_deg.emplace_back();
     for (size_t i = 0; i < joint.channels.size(); ++i) {
       if (joint.channels[i] >= Channel::xRotation) {
-        angles.push_back(firstValues[joint.first_channel + i]);
+        const size_t c = joint.first_channel + i;
+        angles.push_back({stats.first[c], stats.low[c], stats.high[c]});
       }
     }
   }
@@ -484,9 +496,8 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   for (Transform& rest : clip.skeleton.rest) {
     rest.translation *= static_cast<float>(units.scale);
   }
-  std::vector<double> firstValues;
-  if (Status status = parseFrames(lex, *hierarchy, *header, units.scale, clip, firstValues);
-      !status) {
+  ChannelStats stats;
+  if (Status status = parseFrames(lex, *hierarchy, *header, units.scale, clip, stats); !status) {
     return status.error();
   }
 
@@ -496,7 +507,7 @@ Result<MotionFile> parseBvh(std::string_view text, const std::string& displayNam
   file.clips.push_back(std::move(clip));
   file.clip_names.emplace_back(); // BVH names no animation
   file.up_axis_declared = false;
-  file.bvh = layoutOf(*hierarchy, units.scale, firstValues);
+  file.bvh = layoutOf(*hierarchy, units.scale, stats);
   file.notes.push_back(units.note);
   if (header->fps != 1.0 / header->frame_time_s) {
     file.notes.push_back("frame time " + formatNumber(header->frame_time_s, 7) + " s is " +

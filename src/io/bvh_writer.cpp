@@ -38,7 +38,7 @@ BvhLayout derivedLayout(const Clip& clip) {
                     {BvhChannel::zRotation, BvhChannel::yRotation, BvhChannel::xRotation});
     layout.channels.push_back(std::move(channels));
     layout.end_site.push_back(false);
-    layout.first_angles_deg.emplace_back();
+    layout.angles_deg.emplace_back();
   }
   return layout;
 }
@@ -65,7 +65,17 @@ std::vector<int> decompositionOrder(const std::vector<BvhChannel>& channels) {
 
 using Angles = std::array<double, 3>; // radians, in decomposition order
 
+// Below this cos(b) the rotation is in gimbal lock: only a combination of a and c is defined.
+constexpr double kGimbalCosine = 1e-4;
+
+glm::dquat axisTurn(int axis, double angle) {
+  glm::dvec3 unit(0.0);
+  unit[axis] = 1.0;
+  return glm::angleAxis(angle, unit);
+}
+
 // The angles (a, b, c) with R = R_i(a) R_j(b) R_k(c) for order (i, j, k), b in [-pi/2, pi/2].
+// In gimbal lock c is 0 (as exporters write it) and a takes the whole turn.
 Angles eulerAngles(const glm::dquat& q, const std::vector<int>& order) {
   const glm::dmat3 m = glm::mat3_cast(q);
   const auto at = [&](int row, int column) { return m[column][row]; }; // glm is column-major
@@ -73,31 +83,64 @@ Angles eulerAngles(const glm::dquat& q, const std::vector<int>& order) {
   const int j = order[1];
   const int k = order[2];
   const double e = (j == (i + 1) % 3) ? 1.0 : -1.0; // even (XYZ, YZX, ZXY) or odd permutation
-  const double b = std::atan2(e * at(i, k), std::hypot(at(i, i), at(i, j)));
-  const double a = std::atan2(-e * at(j, k), at(k, k));
-  const double c = std::atan2(-e * at(i, j), at(i, i));
-  return {a, b, c};
+  const double cosB = std::hypot(at(i, i), at(i, j));
+  const double b = std::atan2(e * at(i, k), cosB);
+  if (cosB > kGimbalCosine) {
+    return {std::atan2(-e * at(j, k), at(k, k)), b, std::atan2(-e * at(i, j), at(i, i))};
+  }
+  const double c = 0.0;
+  const glm::dquat first = q * glm::inverse(axisTurn(k, c)) * glm::inverse(axisTurn(j, b));
+  const double component = i == 0 ? first.x : i == 1 ? first.y : first.z;
+  return {2.0 * std::atan2(component, first.w), b, c};
 }
 
-double nearestTurn(double angle, double reference) {
-  return angle + kTwoPi * std::round((reference - angle) / kTwoPi);
+// A channel's range in the file (radians, widened by kRangeSlack), where it has one.
+struct Range {
+  double low = -INFINITY;
+  double high = INFINITY;
+  [[nodiscard]] bool holds(double angle) const { return angle >= low && angle <= high; }
+};
+using Ranges = std::array<Range, 3>; // in decomposition order
+constexpr double kRangeSlack = 1e-6;
+
+// angle + whole turns: the value nearest `reference` that `range` holds, or the nearest one.
+double spelled(double angle, double reference, const Range& range) {
+  const double nearest = angle + kTwoPi * std::round((reference - angle) / kTwoPi);
+  if (range.holds(nearest) || !std::isfinite(range.low) || !std::isfinite(range.high)) {
+    return nearest;
+  }
+  double best = nearest;
+  double bestDistance = INFINITY;
+  for (double turn = std::ceil((range.low - angle) / kTwoPi); angle + kTwoPi * turn <= range.high;
+       turn += 1.0) {
+    const double candidate = angle + kTwoPi * turn;
+    if (std::abs(candidate - reference) < bestDistance) {
+      best = candidate;
+      bestDistance = std::abs(candidate - reference);
+    }
+  }
+  return best;
 }
 
-// Of the spellings of `angles` (itself and its twin, each angle +- whole turns), the nearest to
-// `reference`.
-Angles nearestSpelling(const Angles& angles, const Angles& reference) {
+// Of the spellings of `angles` (itself and its twin, each angle +- whole turns), the one whose
+// angles lie in their channels' ranges, nearest to `reference` (the previous frame's).
+Angles nearestSpelling(const Angles& angles, const Angles& reference, const Ranges& ranges) {
   const Angles twin = {angles[0] + std::numbers::pi, std::numbers::pi - angles[1],
                        angles[2] + std::numbers::pi};
   Angles best{};
+  int bestOutside = 4;
   double bestDistance = INFINITY;
   for (const Angles& candidate : {angles, twin}) {
     Angles shifted{};
+    int outside = 0;
     double distance = 0.0;
     for (int n = 0; n < 3; ++n) {
-      shifted[n] = nearestTurn(candidate[n], reference[n]);
+      shifted[n] = spelled(candidate[n], reference[n], ranges[n]);
+      outside += ranges[n].holds(shifted[n]) ? 0 : 1;
       distance += (shifted[n] - reference[n]) * (shifted[n] - reference[n]);
     }
-    if (distance < bestDistance) {
+    if (outside < bestOutside || (outside == bestOutside && distance < bestDistance)) {
+      bestOutside = outside;
       bestDistance = distance;
       best = shifted;
     }
@@ -217,25 +260,43 @@ private:
     text_ += "}\n";
   }
 
-  // The reference each joint's first frame is spelled near: the layout's first-frame angles.
-  Angles firstReference(int joint) const {
-    Angles reference{0.0, 0.0, 0.0};
-    const std::vector<double>& first = layout_.first_angles_deg[joint];
+  // Where each rotation channel of the joint sits in its decomposition order.
+  template <class Visit> void forEachAngle(int joint, Visit visit) const {
+    const std::vector<BvhLayout::AngleTrack>& tracks = layout_.angles_deg[joint];
     std::size_t n = 0;
     for (const BvhChannel channel : layout_.channels[joint]) {
-      if (isRotation(channel) && n < first.size()) {
+      if (isRotation(channel) && n < tracks.size()) {
         const auto slot = std::find(orders_[joint].begin(), orders_[joint].end(), axisOf(channel));
-        reference[slot - orders_[joint].begin()] = first[n++] * std::numbers::pi / 180.0;
+        visit(static_cast<std::size_t>(slot - orders_[joint].begin()), tracks[n++]);
       }
     }
+  }
+
+  // The reference the joint's first frame is spelled near: the file's first-frame angles.
+  Angles firstReference(int joint) const {
+    Angles reference{0.0, 0.0, 0.0};
+    forEachAngle(joint, [&](std::size_t slot, const BvhLayout::AngleTrack& track) {
+      reference[slot] = track.first * std::numbers::pi / 180.0;
+    });
     return reference;
+  }
+
+  Ranges rangesOf(int joint) const {
+    Ranges ranges{};
+    forEachAngle(joint, [&](std::size_t slot, const BvhLayout::AngleTrack& track) {
+      ranges[slot] = {track.low * std::numbers::pi / 180.0 - kRangeSlack,
+                      track.high * std::numbers::pi / 180.0 + kRangeSlack};
+    });
+    return ranges;
   }
 
   void writeFrames() {
     const Skeleton& skeleton = clip_.skeleton;
     std::vector<Angles> previous(skeleton.size());
+    std::vector<Ranges> ranges(skeleton.size());
     for (int joint = 0; joint < skeleton.size(); ++joint) {
       previous[joint] = firstReference(joint);
+      ranges[joint] = rangesOf(joint);
     }
     const auto joints = static_cast<std::size_t>(clip_.jointCount());
     for (int k = 0; k < clip_.frameCount(); ++k) {
@@ -246,8 +307,8 @@ private:
         const glm::dvec3 position =
             glm::dvec3(local.translation) * scale[joint] / layout_.scale_to_metres;
         const std::vector<int>& order = orders_[joint];
-        previous[joint] =
-            nearestSpelling(eulerAngles(glm::dquat(local.rotation), order), previous[joint]);
+        previous[joint] = nearestSpelling(eulerAngles(glm::dquat(local.rotation), order),
+                                          previous[joint], ranges[joint]);
         for (const BvhChannel channel : layout_.channels[joint]) {
           if (!first) {
             text_ += ' ';
@@ -285,7 +346,7 @@ Result<std::vector<unsigned char>> encodeBvh(const Clip& clip, const BvhLayout* 
   const BvhLayout& used = layout == nullptr ? derived : *layout;
   if (used.channels.size() != static_cast<std::size_t>(clip.jointCount()) ||
       used.end_site.size() != used.channels.size() ||
-      used.first_angles_deg.size() != used.channels.size()) {
+      used.angles_deg.size() != used.channels.size()) {
     return Error{clip.name, "has " + std::to_string(clip.jointCount()) +
                                 " joints, but the BVH layout describes " +
                                 std::to_string(used.channels.size())};

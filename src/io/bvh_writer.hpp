@@ -15,10 +15,15 @@
 // applied as intrinsic rotations (R = R1 * R2 * R3 for channels 1 2 3, the BVH convention);
 // a joint with fewer than three rotation channels gets the angles about its own axes of the
 // rotation decomposed in that order (exact when the clip only turns it about them). Of the
-// equivalent spellings (the twin solution, angles +-360) each frame takes the one nearest the
-// previous frame's, starting from the layout's first-frame angles (or zero), so tracks stay
-// continuous. Frame Time is 1 / fps (9 significant digits). Other numbers have 6 decimals
-// (trailing zeros dropped).
+// equivalent spellings (the twin solution, angles +-360) each frame takes the one whose angles
+// lie in the channels' ranges in the input (layout.angles_deg), nearest the previous frame's,
+// starting from the input's first-frame angles (or zero): so a file that wraps at +-180 stays
+// wrapped, one that unwinds a turn stays unwound, and angles outside the input's range (a
+// variant swings further) continue the track. In gimbal lock (the middle angle at +-90 degrees)
+// the last angle is 0, as exporters write it, and the first takes the whole turn. Precision: the
+// clip's float quaternions give about 1e-5 degrees, divided by the cosine of the middle angle
+// (Euler angles are that ill-conditioned near gimbal lock). Frame Time is 1 / fps (9 significant digits). Other
+// numbers have 6 decimals (trailing zeros dropped).
 //
 // Errors: a joint whose rotation channels repeat an axis, a clip without frames, a clip whose
 // joint count differs from the layout's.

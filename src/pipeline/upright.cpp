@@ -6,6 +6,8 @@
 
 #include <glm/gtx/quaternion.hpp>
 
+#include "mapping/character_frame.hpp"
+
 namespace emotionize {
 namespace {
 
@@ -66,12 +68,24 @@ nlohmann::ordered_json turnUpright(MotionFile& file, UpAxis up, const MappingOve
   }
   if (up != UpAxis::y && !file.clips.empty()) {
     const Result<HumanoidMapping> mapping = mapHumanoid(file.clips.front(), overrides);
-    const bool forwardKnown = mapping && !mapping->frame.forward_guessed;
+    std::optional<BodyAxes> axes;
+    if (mapping) {
+      // The pose the animation shows: its first frame when that is a standing pose (a file may
+      // keep a Y-up rest pose and lay the character down by the root's rotation), else the
+      // pose the mapping measured its frame in.
+      const RigView first = RigView::firstFrame(file.clips.front());
+      axes = humanoidShapeProblem(first, mapping->roles) ? std::nullopt
+                                                         : bodyAxes(first, mapping->roles);
+      if (!axes) {
+        axes = BodyAxes{mapping->frame.up, mapping->frame.forward, mapping->frame.right,
+                        mapping->frame.forward_guessed};
+      }
+    }
     upAxis = up == UpAxis::z ? std::optional(glm::vec3(0, 0, 1))
-             : mapping       ? std::optional(nearestAxis(mapping->frame.up))
+             : axes          ? std::optional(nearestAxis(axes->up))
                              : std::nullopt;
-    if (upAxis && forwardKnown) {
-      forward = nearestAxis(mapping->frame.forward, axisIndex(*upAxis));
+    if (upAxis && axes && !axes->forward_guessed) {
+      forward = nearestAxis(axes->forward, axisIndex(*upAxis));
     }
   }
   report["up"] = upAxis ? nlohmann::ordered_json(axisName(*upAxis)) : nullptr;

@@ -2,11 +2,13 @@
 // Turns the clips of an input whose format declares no up axis (BVH) so the character stands
 // along +Y and faces +Z, glTF's convention, before anything else looks at them.
 //
-// The up axis comes from --up (y or z) or, with auto, from the character frame the mapping
-// measures (mapping/character_frame.hpp: feet to head in the standing pose), snapped to the
-// nearest signed axis; the facing is the frame's forward snapped to the nearest axis
-// perpendicular to it. (The mapping measures a pose that is not upright in the file's axes,
-// the first frame then, so the animation is what ends up facing +Z.) An input already +Y up is left
+// The up axis comes from --up (y or z) or, with auto, from the character's body axes
+// (mapping/character_frame.hpp: feet to head, and the way feet and knees point) in the pose
+// the animation shows, its first frame (or, when that is no standing pose, the pose the mapping
+// measured its frame in), snapped to the nearest signed axis; the facing is the forward axis
+// snapped to the nearest axis perpendicular to it. So the animation is what ends up +Y up and
+// facing +Z, also for a file that keeps a Y-up rest pose and lays the character down by the
+// root's rotation. An input already +Y up is left
 // as it is (facing included). Otherwise one axis-aligned rotation takes up to +Y and forward to +Z
 // (a Z-up, -Y-facing file, Blender's convention, turns by -90 degrees about X); when the facing is
 // unknown (guessed by the mapping, or the rig is not mapped) the shortest turn from up to +Y is

@@ -20,13 +20,6 @@
 namespace emotionize {
 namespace {
 
-std::vector<Transform> modelPose(const Clip& clip, int frame) {
-  std::vector<Transform> model;
-  localToModel(clip.skeleton,
-               std::span(&clip.local(frame, 0), static_cast<size_t>(clip.jointCount())), model);
-  return model;
-}
-
 TEST(Upright, ZUpFairCaptureStandsUpAlongYInEveryFrame) {
   EMOTIONIZE_REQUIRE_SHARED("bvh/animated-drawings/fair1_wave_hello.bvh");
   Result<MotionFile> file =
