@@ -108,6 +108,42 @@ BodyMesh buildBodyMesh(const Skeleton& skeleton, std::span<const Clip> clips,
       carriesBone[parent] = true;
     }
   }
+  // A joint all of whose children sit on it (CMU's hips, whose hip and back joints start at
+  // the hips) gets a part towards its nearest descendant that lies away from it, through links
+  // that keep their offsets.
+  std::vector<std::vector<int>> children(skeleton.size());
+  for (int joint = 0; joint < skeleton.size(); ++joint) {
+    if (skeleton.parents[joint] >= 0) {
+      children[skeleton.parents[joint]].push_back(joint);
+    }
+  }
+  const auto rigid = [&](int joint) {
+    return (static_cast<size_t>(joint) < keptOffsets.size() && keptOffsets[joint]) ||
+           keepsItsOffset(skeleton, clips, joint);
+  };
+  for (int joint = 0; joint < skeleton.size(); ++joint) {
+    if (carriesBone[joint]) {
+      continue;
+    }
+    const glm::vec3 base = model[joint].translation;
+    std::vector<int> open = children[joint];
+    for (size_t next = 0; next < open.size(); ++next) {
+      const int descendant = open[next];
+      if (!rigid(descendant)) {
+        continue;
+      }
+      const glm::vec3 away = model[descendant].translation - base;
+      const float length = glm::length(away);
+      if (length > kMinBoneLength_m) {
+        const float drawn = std::max(length, minLength);
+        addCapsule(mesh, base, base + away * (drawn / length), boneRadius(drawn),
+                   static_cast<std::uint16_t>(joint));
+        carriesBone[joint] = true;
+        break;
+      }
+      open.insert(open.end(), children[descendant].begin(), children[descendant].end());
+    }
+  }
   for (const BodyTip& tip : proportions.tips) {
     if (tip.joint < 0 || tip.joint >= skeleton.size() || carriesBone[tip.joint]) {
       continue;

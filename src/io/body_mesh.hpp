@@ -9,6 +9,9 @@
 // height long (a shorter bone's capsule reaches past the joint), has a radius proportional to
 // its length (clamped to 0.5..5 cm), and is skinned rigidly (weight 1) to the parent joint,
 // which is the joint that carries the bone's rotation.
+// A joint that carries no bone because all its children sit on it (CMU's hips, whose hip and
+// back joints start at the hips) gets a capsule towards its nearest descendant away from it
+// (through links that keep their offsets), skinned to it.
 // Tips (BodyProportions::tips) give the joints that end the body a part of their own where no
 // bone starts at them (the Bandai Namco rigs' head, hands and toes end in zero-length End
 // Sites): a capsule of the given length and radius from the joint onwards, along the bone from
