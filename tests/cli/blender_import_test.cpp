@@ -93,7 +93,7 @@ TEST_F(BlenderImportTest, BvhAndGltfOutputsImportWithTheirJointsFramesAndNames) 
   // glTF: the two variants' tracks and actions are told apart by name in one scene.
   std::set<std::string> tracks;
   for (int f = 1; f <= 2; ++f) {
-    for (const std::string& track : imported["files"][f]["nla_tracks"]) {
+    for (const std::string track : imported["files"][f]["nla_tracks"]) {
       tracks.insert(track);
     }
   }

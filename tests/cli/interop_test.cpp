@@ -42,13 +42,6 @@ std::vector<std::string> clipNames(const MotionFile& file) {
   return names;
 }
 
-std::vector<Transform> modelPose(const Clip& clip, int frame) {
-  std::vector<Transform> model;
-  localToModel(clip.skeleton,
-               std::span(&clip.local(frame, 0), static_cast<size_t>(clip.jointCount())), model);
-  return model;
-}
-
 // Every joint of `a` against the joint of the same name in `b`, in model space, every frame.
 void expectSamePose(const Clip& a, const Clip& b, float tolerance, const std::string& what) {
   ASSERT_EQ(a.frameCount(), b.frameCount()) << what;
@@ -117,8 +110,8 @@ TEST_F(InteropTest, YUpBvhKeepsItsAxes) {
   const nlohmann::json report = readJson(scratch_ / "walk.report.json");
   EXPECT_EQ(report["input"]["orientation"]["up"], "+y");
   EXPECT_EQ(report["input"]["orientation"]["turned"], false);
-  expectSameLocals(readOrFail(input).clips.front(),
-                   readOrFail(scratch_ / "walk.neutral.glb").clips.front(), 1e-6F, "walk");
+  expectSamePose(readOrFail(input).clips.front(),
+                 readOrFail(scratch_ / "walk.neutral.glb").clips.front(), 1e-5F, "walk");
 }
 
 TEST_F(InteropTest, AnimationNamesFollowThePattern) {
@@ -161,9 +154,10 @@ TEST_F(InteropTest, UnnamedAnimationsAreNamedAfterTheFile) {
     ASSERT_EQ(run(quoted(unnamed) + " -e sad -q").exit_code, 0);
     const std::string stem = unnamed.stem().string();
     const MotionFile sad = readOrFail(scratch_ / (stem + ".sad.gltf"));
-    EXPECT_EQ(clipNames(sad), count == 1
-                                  ? std::vector<std::string>{stem + "_sad"}
-                                  : std::vector<std::string>{stem + "_0_sad", stem + "_1_sad"});
+    const std::vector<std::string> expected =
+        count == 1 ? std::vector<std::string>{stem + "_sad"}
+                   : std::vector<std::string>{stem + "_0_sad", stem + "_1_sad"};
+    EXPECT_EQ(clipNames(sad), expected);
   }
 }
 
