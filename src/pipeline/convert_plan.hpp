@@ -12,6 +12,7 @@
 #include "io/motion_reader.hpp"
 #include "mapping/character_file.hpp"
 #include "modify/chain.hpp"
+#include "pipeline/upright.hpp"
 
 namespace emotionize {
 
@@ -20,21 +21,26 @@ struct EmotionChoice {
   EmotionProfile profile;
 };
 
+enum class OutputFormat { glb, gltf, bvh };
+
 struct ConvertPlan {
   ReadOptions read;
   CharacterFile character; // --character with --map's mapping (readCharacterAndMap)
   std::vector<EmotionChoice> emotions;
   ChainOptions chain;
-  std::optional<GltfContainer> container; // unset = same as the input (BVH -> glb)
+  std::optional<OutputFormat> format; // unset = same as the input (BVH -> glb)
+  UpAxis up = UpAxis::detect;         // inputs without a declared up axis (pipeline/upright.hpp)
+  std::string clip_name;              // --clip-name; empty = the default (animation_names.hpp)
+  bool combine = false;               // every emotion in one file per input
   bool body_mesh = true;
   bool constraints = true;
   bool quality_errors = false; // a motion-quality breach (quality/limits.hpp) fails the input
   bool dry_run = false;
 };
 
-// The container an input's outputs are written in.
-[[nodiscard]] GltfContainer containerFor(const std::filesystem::path& input,
-                                         const ConvertPlan& plan);
-[[nodiscard]] const char* extensionOf(GltfContainer container); // "glb" or "gltf"
+// The format an input's outputs are written in.
+[[nodiscard]] OutputFormat outputFormatFor(const std::filesystem::path& input,
+                                           const ConvertPlan& plan);
+[[nodiscard]] const char* extensionOf(OutputFormat format); // "glb", "gltf" or "bvh"
 
 } // namespace emotionize

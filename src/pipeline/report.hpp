@@ -36,8 +36,9 @@ inline constexpr const char* kReportSchema = "emotionize-report/1";
 
 // One emotional variant of an animation.
 struct ReportEmotion {
-  std::string name;   // the key in "emotions"
-  std::string output; // the variant's file name (beside the report, so both can move)
+  std::string name;      // the key in "emotions"
+  std::string output;    // the variant's file name (beside the report, so both can move)
+  std::string animation; // the variant's animation name in that file
   EmotionSummary summary;
   std::optional<ConstraintResult> constraints; // unset when the pass was not asked for
   std::optional<MotionQuality> quality;        // quality/motion_quality.hpp

@@ -135,11 +135,13 @@ ordered_json constraintsToJson(const ConstraintResult& result) {
   return json;
 }
 
-ordered_json emotionToJson(const std::string& output, const EmotionSummary& summary,
+ordered_json emotionToJson(const std::string& output, const std::string& animation,
+                           const EmotionSummary& summary,
                            const std::optional<ConstraintResult>& constraints,
                            const std::optional<MotionQuality>& quality) {
   ordered_json json;
   json["output"] = output;
+  json["animation"] = animation;
   json["profile"] = {{"name", summary.profile_name},
                      {"file", summary.profile_file},
                      {"source", summary.profile_source}};

@@ -16,13 +16,14 @@
 
 namespace emotionize {
 
-// An emotion's entry: "output" (`output`, a file name beside the report), then profile,
+// An emotion's entry: "output" (`output`, a file name beside the report), "animation" (the
+// variant's animation name in it), then profile,
 // intensity, domains, fps and duration before/after, periods, measured, and constraints when
 // the pass ran (`constraints` is unset with --no-constraints), then quality when measured
 // (pipeline/quality_json.hpp).
 [[nodiscard]] nlohmann::ordered_json
-emotionToJson(const std::string& output, const EmotionSummary& summary,
-              const std::optional<ConstraintResult>& constraints,
+emotionToJson(const std::string& output, const std::string& animation,
+              const EmotionSummary& summary, const std::optional<ConstraintResult>& constraints,
               const std::optional<MotionQuality>& quality);
 
 // "measured": {tempo, range, posture}: before, after and their ratio (tempo, range; null over
