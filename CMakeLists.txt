@@ -19,6 +19,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # GCC 12 takes std::string concatenations inlined at -O3 for overlapping copies (a -Wrestrict
@@ -50,7 +52,11 @@ emotionize_module(segment mapping)
 emotionize_module(emotion segment)
 emotionize_module(modify emotion)
 emotionize_module(analysis io modify)
-emotionize_module(pipeline io modify)
+# The preview (PNG with Cairo, HTML player with three.js) after the pipeline's results.
+emotionize_module(preview io modify)
+target_link_libraries(emotionize_preview PUBLIC PkgConfig::CAIRO)
+include(cmake/preview_assets.cmake)
+emotionize_module(pipeline io modify preview)
 target_link_libraries(emotionize_pipeline PUBLIC spdlog::spdlog)
 
 add_executable(emotionize src/cli/main.cpp)

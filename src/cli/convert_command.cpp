@@ -90,6 +90,11 @@ CommandAction addConvertCommand(CLI::App& app) {
   app.add_option("--shard", o.shard,
                  "process only slice K of N of the sorted input list (for job arrays)");
   app.add_flag("-n,--dry-run", o.dry_run, "do all the work except writing files");
+  app.add_flag("--preview", o.preview,
+               "also write {stem}.preview.png (poses and effector speed of every variant) and "
+               "{stem}.preview.html (a player) beside the report");
+  app.add_option("--preview-clip", o.preview_clip,
+                 "the animation to preview (glTF input; default: the first)");
   auto* quiet = app.add_flag("-q,--quiet", state->quiet, "errors only");
   app.add_flag("-v,--verbose", state->verbose, "more detail")->excludes(quiet);
   app.add_option("--log-format", state->log_format, "text or json")

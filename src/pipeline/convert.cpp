@@ -106,6 +106,8 @@ Status checkScalars(const ConvertOptions& options, ConvertPlan& plan) {
   plan.body_mesh = options.body_mesh;
   plan.constraints = options.constraints;
   plan.dry_run = options.dry_run;
+  plan.preview = options.preview;
+  plan.preview_clip = options.preview_clip;
   return checkNamePattern(options.name_pattern);
 }
 

@@ -30,6 +30,8 @@ struct ConvertOptions {
   int jobs = 0;                    // 0 = number of cores
   std::string shard;               // "K/N", empty = everything
   bool dry_run = false;            // do all the work except writing
+  bool preview = false;     // also write {stem}.preview.png and .html (pipeline/preview_output.hpp)
+  std::string preview_clip; // the animation to preview; empty = the first
 };
 
 } // namespace emotionize

@@ -31,6 +31,8 @@ struct ConvertPlan {
   bool body_mesh = true;
   bool constraints = true;
   bool dry_run = false;
+  bool preview = false;     // --preview
+  std::string preview_clip; // --preview-clip; empty = the first animation
 };
 
 // The container an input's outputs are written in.

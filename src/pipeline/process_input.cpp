@@ -1,5 +1,6 @@
 #include "pipeline/process_input.hpp"
 
+#include <iterator>
 #include <optional>
 #include <span>
 #include <string>
@@ -13,7 +14,9 @@
 #include "mapping/mapping_json.hpp"
 #include "modify/constraints.hpp"
 #include "pipeline/interrupt.hpp"
+#include "pipeline/preview_output.hpp"
 #include "pipeline/report.hpp"
+#include "preview/measured_change.hpp"
 #include "segment/segmenter.hpp"
 
 namespace emotionize {
@@ -77,11 +80,12 @@ Result<AnimationWork> prepareAnimation(const Clip& clip, const fs::path& input,
   return work;
 }
 
-// The variant of every animation for one emotion; its report section goes into `sections`.
-Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
-                                     const EmotionChoice& emotion, const fs::path& output,
-                                     const ConvertPlan& plan,
-                                     std::vector<ReportAnimation>& sections) {
+// The variant of every animation for one emotion; its report section goes into `sections`, and
+// the animation `previewed` (when set) into `previews`.
+Result<std::vector<Clip>>
+applyToAll(const std::vector<AnimationWork>& work, const EmotionChoice& emotion,
+           const fs::path& output, const ConvertPlan& plan, std::vector<ReportAnimation>& sections,
+           std::optional<std::size_t> previewed, std::vector<PreviewVariant>& previews) {
   std::vector<Clip> clips;
   for (std::size_t a = 0; a < work.size(); ++a) {
     const AnimationWork& animation = work[a];
@@ -106,6 +110,13 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
       section["constraints"] = applyConstraints(result->clip, *work[a].clip, result->warp,
                                                 work[a].mapping, work[a].segmentation, targets)
                                    .report;
+    }
+    if (previewed == a) {
+      previews.push_back({emotion.name,
+                          result->clip,
+                          std::move(result->warp),
+                          measuredChangeFrom(section["measured"]),
+                          {}});
     }
     sections[a].emotions[emotion.name] = std::move(section);
     clips.push_back(std::move(result->clip));
@@ -141,13 +152,23 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
     sections.push_back({animation.clip, &animation.segmentation});
   }
 
+  std::optional<std::size_t> previewed;
+  if (plan.preview) {
+    Result<std::size_t> chosen = choosePreviewAnimation(input, file->clips, plan.preview_clip);
+    if (!chosen) {
+      return inputFailed(chosen.error().message());
+    }
+    previewed = *chosen;
+  }
+  std::vector<PreviewVariant> previews;
+
   // Everything is computed and encoded before the first write, so a failing emotion or clip
   // leaves no partial set of outputs behind.
   const GltfWriteOptions writeOptions{containerFor(input, plan), plan.body_mesh};
   std::vector<std::vector<unsigned char>> encoded;
   for (std::size_t e = 0; e < plan.emotions.size(); ++e) {
-    Result<std::vector<Clip>> clips =
-        applyToAll(work, plan.emotions[e], outputs.variants[e], plan, sections);
+    Result<std::vector<Clip>> clips = applyToAll(work, plan.emotions[e], outputs.variants[e], plan,
+                                                 sections, previewed, previews);
     if (!clips) {
       return inputFailed(clips.error().message());
     }
@@ -156,21 +177,37 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
     if (!bytes) {
       return inputFailed(bytes.error().message());
     }
+    if (previewed) {
+      previews.back().gltf = bytes.value();
+    }
     encoded.push_back(std::move(bytes.value()));
   }
   const std::string report = formatReport(buildReport(
       input, mappingToJson(work.front().mapping, work.front().clip->skeleton), sections));
 
-  FileOutcome outcome;
-  if (plan.dry_run) {
-    outcome.written = outputs.variants;
-    outcome.written.push_back(outputs.report);
-    return outcome;
-  }
-  const auto* reportBytes = reinterpret_cast<const unsigned char*>(report.data());
-  encoded.emplace_back(reportBytes, reportBytes + report.size());
   std::vector<fs::path> targets = outputs.variants;
   targets.push_back(outputs.report);
+  const auto* reportBytes = reinterpret_cast<const unsigned char*>(report.data());
+  encoded.emplace_back(reportBytes, reportBytes + report.size());
+  std::optional<Error> previewRefused;
+  if (previewed) {
+    const AnimationWork& shown = work[*previewed];
+    Result<EncodedPreview> preview =
+        encodePreview(input, outputs.report, {*shown.clip, shown.mapping, shown.segmentation},
+                      file->gltf.get(), writeOptions, std::move(previews));
+    if (!preview) {
+      return inputFailed(preview.error().message());
+    }
+    targets.insert(targets.end(), preview->paths.begin(), preview->paths.end());
+    std::move(preview->files.begin(), preview->files.end(), std::back_inserter(encoded));
+    previewRefused = preview->refused;
+  }
+
+  FileOutcome outcome;
+  if (plan.dry_run) {
+    outcome.written = targets;
+    return outcome;
+  }
   for (std::size_t i = 0; i < targets.size(); ++i) {
     if (Status written = writeOutput(targets[i], encoded[i]); !written) {
       outcome.kind = FileOutcome::Kind::output_failed;
@@ -178,6 +215,10 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
       return outcome;
     }
     outcome.written.push_back(targets[i]);
+  }
+  if (previewRefused) {
+    outcome.kind = FileOutcome::Kind::output_failed;
+    outcome.reason = previewRefused->message();
   }
   return outcome;
 }
