@@ -25,5 +25,7 @@ Subcommand addMapCommand(CLI::App& app);
 Subcommand addSegmentCommand(CLI::App& app);
 // emotionize analyze --neutral N --emotional E : measures paired takes, writes a profile.
 Subcommand addAnalyzeCommand(CLI::App& app);
+// emotionize preview REPORT.json : draws a conversion's preview again from its report.
+Subcommand addPreviewCommand(CLI::App& app);
 
 } // namespace emotionize

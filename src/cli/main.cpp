@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
 
   const CommandAction convert = addConvertCommand(app);
   const std::vector<Subcommand> subcommands = {addMapCommand(app), addSegmentCommand(app),
-                                               addAnalyzeCommand(app)};
+                                               addAnalyzeCommand(app), addPreviewCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

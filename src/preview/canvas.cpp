@@ -79,6 +79,14 @@ void Canvas::fillCircle(double x, double y, double radius, const Rgb& colour) {
   cairo_fill(cr_);
 }
 
+void Canvas::strokeCircle(double x, double y, double radius, const Rgb& colour, double lineWidth) {
+  setColour(cr_, colour);
+  cairo_set_line_width(cr_, lineWidth);
+  cairo_new_sub_path(cr_);
+  cairo_arc(cr_, x, y, radius, 0.0, 6.283185307179586);
+  cairo_stroke(cr_);
+}
+
 void Canvas::text(double x, double y, const std::string& text, double size, const Rgb& colour,
                   TextAlign align, bool bold) {
   cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,

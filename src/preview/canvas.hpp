@@ -35,6 +35,7 @@ public:
   void polyline(const std::vector<double>& x, const std::vector<double>& y, const Rgb& colour,
                 double width);
   void fillCircle(double x, double y, double radius, const Rgb& colour);
+  void strokeCircle(double x, double y, double radius, const Rgb& colour, double lineWidth);
   // `y` is the text's baseline.
   void text(double x, double y, const std::string& text, double size, const Rgb& colour,
             TextAlign align = TextAlign::left, bool bold = false);

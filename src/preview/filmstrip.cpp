@@ -77,6 +77,10 @@ void drawPose(Canvas& canvas, const PixelRect& cell, const PreviewRow& row, doub
     canvas.line(px(bone.from), py(bone.from), px(bone.to), py(bone.to), sideColour(bone.side), 3.0);
   }
   canvas.fillCircle(px(pose.hips), py(pose.hips), 3.5, kCentreColour);
+  if (pose.head_centre) {
+    canvas.strokeCircle(px(*pose.head_centre), py(*pose.head_centre), 0.1 * scale.pixels_per_metre,
+                        kCentreColour, 2.5);
+  }
   canvas.resetClip();
   const double seconds = outputFrame / row.clip.fps;
   canvas.text(centreX, cell.y + cell.height - 8, "t = " + format("%.2f s", seconds), 13, kMuted,
@@ -98,10 +102,13 @@ void drawGrid(Canvas& canvas, const FilmstripLayout& layout, const PreviewInput&
     const PixelRect first = layout.cell(r, 0);
     const Rgb colour = rowColour(row.name, r);
     canvas.fillRect(layout.grid.x, first.y + 8, 6, first.height - 16, colour);
-    canvas.text(layout.grid.x + 14, first.y + first.height / 2.0 - 8, row.name, 18, colour,
+    // Clipped to the label column, so a long name never reaches into the first cell.
+    canvas.clipTo(layout.grid.x, first.y, first.x - layout.grid.x - 4, first.height);
+    canvas.text(layout.grid.x + 12, first.y + first.height / 2.0 - 8, row.name, 16, colour,
                 TextAlign::left, true);
-    canvas.text(layout.grid.x + 14, first.y + first.height / 2.0 + 14,
+    canvas.text(layout.grid.x + 12, first.y + first.height / 2.0 + 14,
                 format("%.2f s", row.clip.duration()), 14, kMuted);
+    canvas.resetClip();
     const std::vector<double> frames = matchedOutputFrames(row.warp, sourceFrames);
     for (int c = 0; c < kMatchedMoments; ++c) {
       const PixelRect cell = layout.cell(r, c);

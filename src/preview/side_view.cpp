@@ -87,6 +87,14 @@ SideViewPose sideViewPose(const Clip& clip, const HumanoidMapping& mapping, doub
   if (mapping.has(Role::hips)) {
     pose.hips = project(mapping.frame, at(Role::hips));
   }
+  if (const std::optional<Role> below = mappedParent(mapping, Role::head);
+      mapping.has(Role::head) && below) {
+    const glm::vec3 head = at(Role::head);
+    const glm::vec3 along = head - at(*below);
+    const float length = glm::length(along);
+    pose.head_centre =
+        project(mapping.frame, length > 1e-6F ? head + along * (0.1F / length) : head);
+  }
   if (mapping.has(Role::leftFoot)) {
     pose.left_foot = project(mapping.frame, at(Role::leftFoot));
   }

@@ -27,6 +27,8 @@ struct SideViewBone {
 struct SideViewPose {
   std::vector<SideViewBone> bones; // far side first
   glm::vec2 hips{0.0F};
+  // Where the head is drawn: 0.1 m beyond the head joint, along the bone into it.
+  std::optional<glm::vec2> head_centre;
   std::optional<glm::vec2> left_foot; // the mapped foot joints, when mapped
   std::optional<glm::vec2> right_foot;
 };
