@@ -255,7 +255,7 @@ void drawCaption(Canvas& canvas, const FilmstripLayout& layout, const PreviewInp
   swatch(canvas, x, y, kIncomingColour, "incoming period");
   swatch(canvas, x, y, kHoldColour, "hold");
   swatch(canvas, x, y, kLeftColour, "left foot planted / left limbs");
-  swatch(canvas, x, y, kRightColour, "right");
+  swatch(canvas, x, y, kRightColour, "right foot planted / right limbs");
   double lineY = area.y + 40 + 18;
   canvas.text(area.x, lineY,
               "Measured changes against the source (report; ratios after/before, posture "

@@ -2,7 +2,8 @@
 // scripts/check-preview-page.mjs (playwright-core) with a new empty profile, opens each
 // {stem}.preview.html from disk. Each must reach data-state "playing" with data-clips = its
 // rows, log no console error, show a 3D view that is not blank, and move (two screenshots
-// 0.8 s apart differ). Skipped with a message where chromium or playwright-core is absent.
+// 0.8 s apart differ). Skipped with a message where chromium or playwright-core is absent, and
+// in sanitizer builds (the page is the same; the browser's minute is spent once per CI run).
 
 #include <cstdio>
 
@@ -18,6 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(PreviewBrowser, EveryPagePlaysInHeadlessChromium) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the browser test runs in the plain build only: the page does not depend on "
+                  "how emotionize was built";
+#endif
   if (!fs::exists("/usr/bin/chromium")) {
     GTEST_SKIP() << "chromium is not installed (/usr/bin/chromium); scripts/install-deps "
                     "installs it";
