@@ -27,5 +27,7 @@ Subcommand addSegmentCommand(CLI::App& app);
 Subcommand addAnalyzeCommand(CLI::App& app);
 // emotionize tracks INPUT : the mapped joints' model-space positions per frame, as CSV.
 Subcommand addTracksCommand(CLI::App& app);
+// emotionize preview REPORT.json : draws a conversion's preview again from its report.
+Subcommand addPreviewCommand(CLI::App& app);
 
 } // namespace emotionize

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
 
   const CommandAction convert = addConvertCommand(app);
   const std::vector<Subcommand> subcommands = {addMapCommand(app), addSegmentCommand(app),
-                                               addAnalyzeCommand(app), addTracksCommand(app)};
+                                               addAnalyzeCommand(app), addTracksCommand(app),
+                                               addPreviewCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

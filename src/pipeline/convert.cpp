@@ -133,6 +133,8 @@ Status checkScalars(const ConvertOptions& options, ConvertPlan& plan) {
   plan.constraints = options.constraints;
   plan.quality_errors = options.quality_errors;
   plan.dry_run = options.dry_run;
+  plan.preview = options.preview;
+  plan.preview_clip = options.preview_clip;
   return checkNamePattern(options.name_pattern);
 }
 

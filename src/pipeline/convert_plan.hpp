@@ -36,6 +36,8 @@ struct ConvertPlan {
   bool constraints = true;
   bool quality_errors = false; // a motion-quality breach (quality/limits.hpp) fails the input
   bool dry_run = false;
+  bool preview = false;     // --preview
+  std::string preview_clip; // --preview-clip; empty = the first animation
 };
 
 // The format an input's outputs are written in.

@@ -19,8 +19,10 @@
 #include "pipeline/body_proportions.hpp"
 #include "pipeline/dense_clip.hpp"
 #include "pipeline/interrupt.hpp"
+#include "pipeline/preview_output.hpp"
 #include "pipeline/report.hpp"
 #include "pipeline/upright.hpp"
+#include "preview/measured_change.hpp"
 #include "quality/limits.hpp"
 #include "quality/motion_quality.hpp"
 #include "segment/segment_settings.hpp"
@@ -82,12 +84,15 @@ Result<MotionQuality> checkQuality(const EmotionResult& result, const PreparedCl
   return quality;
 }
 
-// The variant of every animation for one emotion; its report entries go into `sections`.
-// names[a] is the name animation a's variant gets in `output`.
+// The variant of every animation for one emotion; its report entries go into `sections`, and
+// the animation `previewed` (when set) into `previews`. names[a] is the name animation a's
+// variant gets in `output`.
 Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
                                      const EmotionChoice& emotion, const fs::path& output,
                                      const std::vector<std::string>& names, const ConvertPlan& plan,
-                                     std::vector<ReportAnimation>& sections) {
+                                     std::vector<ReportAnimation>& sections,
+                                     std::optional<std::size_t> previewed,
+                                     std::vector<PreviewVariant>& previews) {
   std::vector<Clip> clips;
   for (std::size_t a = 0; a < work.size(); ++a) {
     const PreparedClip& prepared = work[a].prepared;
@@ -109,6 +114,14 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
       return quality.error();
     }
     entry.quality = std::move(quality.value());
+    if (previewed == a) {
+      previews.push_back({emotion.name,
+                          result->clip,
+                          result->warp,
+                          measuredChangeFrom(measuredToJson(entry.summary.measured_before,
+                                                            entry.summary.measured_after)),
+                          {}});
+    }
     sections[a].emotions.push_back(std::move(entry));
     clips.push_back(std::move(result->clip));
   }
@@ -190,6 +203,16 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
     }
   }
 
+  std::optional<std::size_t> previewed;
+  if (plan.preview) {
+    Result<std::size_t> chosen = choosePreviewAnimation(input, file->clips, plan.preview_clip);
+    if (!chosen) {
+      return inputFailed(chosen.error().message());
+    }
+    previewed = *chosen;
+  }
+  std::vector<PreviewVariant> previews;
+
   std::vector<AnimationWork> work;
   for (Clip& clip : file->clips) {
     Result<AnimationWork> prepared = prepareAnimation(std::move(clip), input, plan);
@@ -227,12 +250,25 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
       names.push_back(variantAnimationName(plan.clip_name, inputNames[a], plan.emotions[e].name,
                                            static_cast<int>(a), plan.combine));
     }
-    Result<std::vector<Clip>> clips = applyToAll(
-        work, plan.emotions[e], outputs.variants[plan.combine ? 0 : e], names, plan, sections);
+    Result<std::vector<Clip>> clips =
+        applyToAll(work, plan.emotions[e], outputs.variants[plan.combine ? 0 : e], names, plan,
+                   sections, previewed, previews);
     if (!clips) {
       return inputFailed(clips.error().message());
     }
-    if (plan.combine) {
+    const bool ownFile = !plan.combine;
+    if (previewed && (!ownFile || format == OutputFormat::bvh)) {
+      // The player plays glTF: a variant that gets no glTF file of its own is encoded for it.
+      GltfWriteOptions shown = writeOptions;
+      shown.container = GltfContainer::glb;
+      Result<std::vector<unsigned char>> bytes =
+          encodeOutput(OutputFormat::glb, clips.value(), names, *file, shown);
+      if (!bytes) {
+        return inputFailed(bytes.error().message());
+      }
+      previews.back().gltf = std::move(bytes.value());
+    }
+    if (!ownFile) {
       std::move(clips->begin(), clips->end(), std::back_inserter(combined));
       combinedNames.insert(combinedNames.end(), names.begin(), names.end());
       continue;
@@ -241,6 +277,9 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
         encodeOutput(format, clips.value(), names, *file, writeOptions);
     if (!bytes) {
       return inputFailed(bytes.error().message());
+    }
+    if (previewed && format != OutputFormat::bvh) {
+      previews.back().gltf = bytes.value();
     }
     encoded.push_back(std::move(bytes.value()));
   }
@@ -266,16 +305,30 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
   }
   const std::string report = formatReport(reportJson);
 
-  FileOutcome outcome;
-  if (plan.dry_run) {
-    outcome.written = outputs.variants;
-    outcome.written.push_back(outputs.report);
-    return outcome;
-  }
-  const auto* reportBytes = reinterpret_cast<const unsigned char*>(report.data());
-  encoded.emplace_back(reportBytes, reportBytes + report.size());
   std::vector<fs::path> targets = outputs.variants;
   targets.push_back(outputs.report);
+  const auto* reportBytes = reinterpret_cast<const unsigned char*>(report.data());
+  encoded.emplace_back(reportBytes, reportBytes + report.size());
+  std::optional<Error> previewRefused;
+  if (previewed) {
+    const AnimationWork& shown = work[*previewed];
+    Result<EncodedPreview> preview = encodePreview(
+        input, outputs.report,
+        {shown.prepared.clip(), shown.prepared.mapping(), shown.prepared.segmentation()},
+        file->gltf.get(), writeOptions, std::move(previews));
+    if (!preview) {
+      return inputFailed(preview.error().message());
+    }
+    targets.insert(targets.end(), preview->paths.begin(), preview->paths.end());
+    std::move(preview->files.begin(), preview->files.end(), std::back_inserter(encoded));
+    previewRefused = preview->refused;
+  }
+
+  FileOutcome outcome;
+  if (plan.dry_run) {
+    outcome.written = targets;
+    return outcome;
+  }
   for (std::size_t i = 0; i < targets.size(); ++i) {
     if (Status written = writeOutput(targets[i], encoded[i]); !written) {
       outcome.kind = FileOutcome::Kind::output_failed;
@@ -283,6 +336,10 @@ FileOutcome processInput(const fs::path& input, const OutputPaths& outputs,
       return outcome;
     }
     outcome.written.push_back(targets[i]);
+  }
+  if (previewRefused) {
+    outcome.kind = FileOutcome::Kind::output_failed;
+    outcome.reason = previewRefused->message();
   }
   return outcome;
 }
