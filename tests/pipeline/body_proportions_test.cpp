@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tiny_gltf.h>
+
 #include "io/bvh_reader.hpp"
 #include "io/gltf_writer.hpp"
 #include "mapping/joint_mapper.hpp"
