@@ -1,7 +1,7 @@
 // Blender's own importers on our outputs: the BVH importer on --format bvh files (armature with
 // one bone per joint, every frame), the glTF importer on two variants in one scene (actions and
-// NLA tracks named apart). Skips with a message when Blender is not installed (it is large, so
-// scripts/install-deps leaves it out unless EMOTIONIZE_WITH_BLENDER=1).
+// NLA tracks named apart). Skips with a message when Blender is not installed (scripts/install-deps
+// installs it with python3-numpy, which its glTF importer needs).
 
 #include <cstdio>
 #include <cstdlib>
@@ -51,8 +51,8 @@ class BlenderImportTest : public test::ScratchTest {
 protected:
   void SetUp() override {
     if (std::system("command -v blender > /dev/null 2>&1") != 0) {
-      GTEST_SKIP() << "Blender is not installed (apt-get install blender, or "
-                      "EMOTIONIZE_WITH_BLENDER=1 scripts/install-deps); skipping the import test";
+      GTEST_SKIP() << "Blender is not installed (scripts/install-deps installs it); skipping the "
+                      "import test";
     }
     ScratchTest::SetUp();
   }
