@@ -36,5 +36,8 @@ foreach(source IN LISTS test_sources)
   if(test_name MATCHES "_slow_test$")
     set(label slow)
   endif()
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  # fontconfig's process-long caches are not leaks (tests/lsan.supp); the environment reaches
+  # the emotionize processes the CLI tests start too.
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label}
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
