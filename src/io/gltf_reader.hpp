@@ -12,14 +12,9 @@
 // channels are left to the document (MotionFile::gltf), not the clip. start_time_s is the
 // earliest key of the animation.
 //
-// Sampling rate (glTF has no fps), per animation: 1 / the smallest interval between consecutive
-// keys over all its samplers, snapped to the nearest integer when within 1e-3 relative; capped at
-// 120 fps; below 1 fps multiplied by the smallest integer that reaches 1 fps (so the keys stay
-// on the grid). A key counts as on the grid when it lies within 1e-4 s of a sample time. When
-// some key is off that grid: first the rate from the mean key interval of the longest track
-// (uniform keys at a non-integer rate, such as a BVH's "Frame Time: 0.03333", 30.003 fps), then
-// the smallest integer multiple of the rate up to 120 fps that puts every key on its grid. Keys
-// on the grid are kept exactly; MotionFile::notes says what was chosen.
+// Sampling rate (glTF has no fps), per animation: from the key spacing of all its samplers
+// (io/key_rate.hpp); keys on the chosen grid are kept exactly; MotionFile::notes says what was
+// chosen.
 //
 // Safety: the document passes validateGltf() (io/gltf_validate.hpp) before any use. A buffer or
 // image URI that leaves the input's folder (`../x.bin`, `/abs/x.bin`, a symlink out) is refused;
