@@ -19,6 +19,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # GCC 12 takes std::string concatenations inlined at -O3 for overlapping copies (a -Wrestrict
@@ -44,7 +45,7 @@ target_link_libraries(emotionize_core PUBLIC glm::glm nlohmann_json::nlohmann_js
 configure_file(cmake/build_config.hpp.in "${PROJECT_BINARY_DIR}/generated/build_config.hpp" @ONLY)
 target_include_directories(emotionize_core PUBLIC "${PROJECT_BINARY_DIR}/generated")
 emotionize_module(io core)
-target_link_libraries(emotionize_io PUBLIC TinyGLTF::TinyGLTF spdlog::spdlog)
+target_link_libraries(emotionize_io PUBLIC TinyGLTF::TinyGLTF spdlog::spdlog assimp::assimp)
 emotionize_module(mapping core)
 emotionize_module(segment mapping)
 emotionize_module(emotion segment)

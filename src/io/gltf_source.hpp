@@ -6,7 +6,9 @@
 // Validity: readGltf() only hands out a GltfSource whose indices, counts and byte ranges passed
 // validateGltf() (io/gltf_validate.hpp). joint_node and node_joint are inverse permutations:
 // node_joint[joint_node[j]] == j for every clip joint j, and there is one clip joint per node
-// (parents before children, depth-first from the roots in node order).
+// (parents before children, depth-first from the roots in node order). A document built from
+// FBX or Collada (io/fbx_document.hpp) also has nodes that only carry a skinned mesh: those have
+// no clip joint (node_joint -1).
 
 #include <vector>
 

@@ -12,7 +12,7 @@
 
 namespace emotionize {
 
-enum class MotionFormat { bvh, gltf, glb };
+enum class MotionFormat { bvh, gltf, glb, fbx, collada };
 
 struct GltfSource; // defined in io/gltf_source.hpp
 

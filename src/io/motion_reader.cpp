@@ -4,6 +4,7 @@
 #include <cctype>
 #include <string>
 
+#include "io/fbx_reader.hpp"
 #include "io/gltf_reader.hpp"
 
 namespace emotionize {
@@ -27,9 +28,12 @@ Result<MotionFile> readMotionFile(const std::filesystem::path& path, const ReadO
   if (extension == ".gltf" || extension == ".glb") {
     return readGltf(path);
   }
+  if (extension == ".fbx" || extension == ".dae") {
+    return readFbx(path);
+  }
   const std::string found =
       extension.empty() ? "no extension" : "'" + path.extension().string() + "'";
-  return Error{path.string(), "expected a .bvh, .gltf or .glb file, found " + found};
+  return Error{path.string(), "expected a .bvh, .gltf, .glb, .fbx or .dae file, found " + found};
 }
 
 } // namespace emotionize

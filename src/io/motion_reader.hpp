@@ -1,8 +1,8 @@
 #pragma once
 // The one entry point for reading motion input: picks the reader by the file's extension
-// (.bvh, .gltf, .glb, in any letter case). Any other extension is an error naming the file and
-// the extensions that are understood; the content is never sniffed, so a file's name says how
-// it is read.
+// (.bvh, .gltf, .glb, .fbx, .dae, in any letter case). Any other extension is an error naming the
+// file and the extensions that are understood; the content is never sniffed, so a file's name says
+// how it is read.
 
 #include <filesystem>
 

@@ -71,7 +71,8 @@ std::string identity(const fs::path& path) {
 
 bool hasMotionExtension(const fs::path& path) {
   const std::string extension = lowercase(path.extension().string());
-  return extension == ".bvh" || extension == ".gltf" || extension == ".glb";
+  return extension == ".bvh" || extension == ".gltf" || extension == ".glb" ||
+         extension == ".fbx" || extension == ".dae";
 }
 
 Result<InputList> collectInputs(const std::vector<std::string>& arguments,

@@ -3,7 +3,7 @@
 //
 // - A file is taken as given (whatever its extension: the reader reports what it cannot read,
 //   and a missing file fails on its own without stopping the batch).
-// - A directory is searched recursively for .bvh, .gltf and .glb (case-insensitive).
+// - A directory is searched recursively for .bvh, .gltf, .glb, .fbx and .dae (case-insensitive).
 // - "@list.txt" names a list file and "-" the list on standard input: one path per line,
 //   relative paths relative to the current directory (as tar -T and response files do);
 //   blank lines and lines starting with '#' are ignored; entries may be directories.
@@ -33,7 +33,7 @@ struct InputList {
 [[nodiscard]] Result<InputList> collectInputs(const std::vector<std::string>& arguments,
                                               std::istream& standardInput);
 
-// .bvh, .gltf or .glb, case-insensitive.
+// .bvh, .gltf, .glb, .fbx or .dae, case-insensitive.
 [[nodiscard]] bool hasMotionExtension(const std::filesystem::path& path);
 
 } // namespace emotionize

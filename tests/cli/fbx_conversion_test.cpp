@@ -1,0 +1,301 @@
+// FBX and Collada input end to end: the project's samples exported by Blender (binary FBX, metres
+// Y-up and centimetres Z-up; Collada, metres Z-up) and by scripts/make-fbx-test-files.py
+// itself (ASCII FBX 7.4, centimetres), see tests/data/fbx/. Each converts like its original:
+// - with --emotion neutral, the world position of every mapped joint within 0.1 mm of the
+//   original's conversion on every frame (Blender changes bone orientations and rest poses, so
+//   local transforms are not compared);
+// - every emotion's report numbers within the golden-file tolerances (1e-4 absolute + 1e-4
+//   relative) of the original's, same keys and array lengths; a number the report prints with
+//   few decimals (drift in cm with 3) may also differ by one unit of its last decimal, since a
+//   0.1 mm difference in position can move its rounding. Not for the walks Blender wrote: its
+//   BVH importer rebuilds the bones (new joint orientations, End Sites as bone tails), and the
+//   range modifier and the head-pitch measure read the joints' local axes and the head's leaf,
+//   so angry's drift before constraints moves by up to 2.5 cm and head pitch by 0.4 degrees
+//   (the positions of the mapped joints still agree within 0.1 mm);
+// - the wave's skinned mesh comes through: vertex count, weights summing to 1, one material;
+// - the Khronos validator finds no error or warning in the outputs.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_run.hpp"
+#include "core/pose.hpp"
+#include "io/gltf_accessor.hpp"
+#include "io/gltf_source.hpp"
+#include "io/motion_reader.hpp"
+#include "mapping/joint_mapper.hpp"
+#include "support/gltf_validator.hpp"
+#include "support/test_paths.hpp"
+
+namespace emotionize {
+namespace {
+
+namespace fs = std::filesystem;
+using test::quoted;
+using Json = nlohmann::json;
+
+constexpr float kPositionTolerance = 1e-4F; // metres
+constexpr double kReportAbsolute = 1e-4;
+constexpr double kReportRelative = 1e-4;
+
+fs::path fbxData(const std::string& name) {
+  return test::sourceDir() / "tests/data/fbx" / name;
+}
+
+// One unit of the last decimal `value` is printed with (report numbers are rounded).
+double lastDecimal(const Json& value) {
+  const std::string text = value.dump();
+  const std::size_t point = text.find('.');
+  if (point == std::string::npos || text.find_first_of("eE") != std::string::npos) {
+    return 0.0;
+  }
+  return std::pow(10.0, -static_cast<double>(text.size() - point - 1));
+}
+
+Json readJson(const fs::path& path) {
+  return Json::parse(test::readText(path));
+}
+
+// Numbers within tolerance, same keys and array lengths; strings (paths, joint names) ignored.
+void compareNumbers(const Json& actual, const Json& expected, const std::string& path,
+                    std::vector<std::string>& differences) {
+  if (differences.size() > 10) {
+    return;
+  }
+  if (expected.is_number()) {
+    if (!actual.is_number() ||
+        !(std::abs(actual.get<double>() - expected.get<double>()) <=
+          kReportAbsolute + kReportRelative * std::abs(expected.get<double>()) +
+              std::max(lastDecimal(actual), lastDecimal(expected)) * 1.0001)) {
+      differences.push_back(path + ": " + actual.dump() + ", expected " + expected.dump());
+    }
+  } else if (expected.is_object() || expected.is_array()) {
+    if (actual.type() != expected.type() || actual.size() != expected.size()) {
+      differences.push_back(path + ": " + std::to_string(actual.size()) + " entries, expected " +
+                            std::to_string(expected.size()));
+      return;
+    }
+    if (expected.is_array()) {
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        compareNumbers(actual[i], expected[i], path + "/" + std::to_string(i), differences);
+      }
+    } else {
+      for (const auto& [key, value] : expected.items()) {
+        if (!actual.contains(key)) {
+          differences.push_back(path + ": no key '" + key + "'");
+          continue;
+        }
+        compareNumbers(actual[key], value, path + "/" + key, differences);
+      }
+    }
+  }
+}
+
+class FbxConversionTest : public test::ScratchTest {
+protected:
+  // Converts the original and the export with every emotion (neutral included) into folders of
+  // their own, then compares.
+  enum class Reports { compared, notCompared };
+  void expectSameAs(const fs::path& original, const std::string& exportName,
+                    const std::string& extension, Reports reports = Reports::compared) {
+    const fs::path exported = fbxData(exportName);
+    const fs::path originalOut = scratch_ / "original";
+    const fs::path exportedOut = scratch_ / "exported";
+    const std::string emotions = " --emotion neutral,angry,sad,happy --format glb -q -o ";
+    test::CliResult result = run(quoted(original) + emotions + quoted(originalOut));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = run(quoted(exported) + emotions + quoted(exportedOut));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const std::string stem = exported.stem().string();
+    const std::string originalStem = original.stem().string();
+
+    expectSameWorldPositions(originalOut / (originalStem + ".neutral." + extension),
+                             exportedOut / (stem + ".neutral." + extension));
+    std::vector<std::string> differences;
+    if (reports == Reports::compared) {
+      const Json expected = readJson(originalOut / (originalStem + ".report.json"));
+      const Json actual = readJson(exportedOut / (stem + ".report.json"));
+      compareNumbers(actual["animations"], expected["animations"], "/animations", differences);
+      EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+    }
+
+    std::vector<fs::path> outputs;
+    for (const char* emotion : {"neutral", "angry", "sad", "happy"}) {
+      outputs.push_back(exportedOut / (stem + "." + emotion + "." + extension));
+    }
+    for (const test::ValidatorReport& report : test::validateGltfFiles(outputs)) {
+      ASSERT_TRUE(report.failure.empty()) << report.failure;
+      EXPECT_EQ(report.errors + report.warnings, 0) << report.summary();
+    }
+  }
+
+  static void expectSameWorldPositions(const fs::path& originalOutput,
+                                       const fs::path& exportedOutput) {
+    const Result<MotionFile> a = readMotionFile(originalOutput, ReadOptions{});
+    const Result<MotionFile> b = readMotionFile(exportedOutput, ReadOptions{});
+    ASSERT_TRUE(a) << a.error().message();
+    ASSERT_TRUE(b) << b.error().message();
+    const Clip& ca = a->clips.front();
+    const Clip& cb = b->clips.front();
+    ASSERT_EQ(ca.frameCount(), cb.frameCount());
+    const Result<HumanoidMapping> ma = mapHumanoid(ca, {});
+    const Result<HumanoidMapping> mb = mapHumanoid(cb, {});
+    ASSERT_TRUE(ma) << ma.error().message();
+    ASSERT_TRUE(mb) << mb.error().message();
+    std::vector<Transform> wa;
+    std::vector<Transform> wb;
+    int compared = 0;
+    for (int k = 0; k < ca.frameCount(); ++k) {
+      localToModel(ca.skeleton, framePose(ca, k), wa);
+      localToModel(cb.skeleton, framePose(cb, k), wb);
+      for (int r = 0; r < kRoleCount; ++r) {
+        const auto role = static_cast<Role>(r);
+        ASSERT_EQ(ma->has(role), mb->has(role)) << "role " << r;
+        if (!ma->has(role)) {
+          continue;
+        }
+        const glm::vec3 pa = wa[ma->joint(role)].translation;
+        const glm::vec3 pb = wb[mb->joint(role)].translation;
+        ASSERT_LT(glm::length(pa - pb), kPositionTolerance)
+            << ca.skeleton.names[ma->joint(role)] << " frame " << k << ": (" << pb.x << ", " << pb.y
+            << ", " << pb.z << "), expected (" << pa.x << ", " << pa.y << ", " << pa.z << ")";
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 500);
+  }
+};
+
+TEST_F(FbxConversionTest, BinaryFbxWalkInMetresYUpMatchesTheBvh) {
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_m_yup.fbx", "glb",
+               Reports::notCompared);
+}
+
+TEST_F(FbxConversionTest, BinaryFbxWalkInCentimetresZUpMatchesTheBvh) {
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_cm_zup.fbx", "glb",
+               Reports::notCompared);
+}
+
+TEST_F(FbxConversionTest, AsciiFbxWalkInCentimetresMatchesTheBvh) {
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "ascii_walk.fbx", "glb");
+}
+
+TEST_F(FbxConversionTest, ColladaWalkMatchesTheBvh) {
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_m_zup.dae", "glb",
+               Reports::notCompared);
+}
+
+TEST_F(FbxConversionTest, BinaryFbxWaveInMetresYUpMatchesTheGltf) {
+  expectSameAs(test::sourceDir() / "samples/wave.gltf", "wave_m_yup.fbx", "glb");
+}
+
+TEST_F(FbxConversionTest, BinaryFbxWaveInCentimetresZUpMatchesTheGltf) {
+  expectSameAs(test::sourceDir() / "samples/wave.gltf", "wave_cm_zup.fbx", "glb");
+}
+
+// Every vertex of mesh 0 as its attribute values (rounded to 1e-5), so equal vertices compare
+// equal: Assimp joins identical vertices (FBX keeps one per polygon corner).
+std::set<std::vector<long>> distinctVertices(const tinygltf::Model& model,
+                                             const std::string& where) {
+  std::set<std::vector<long>> vertices;
+  for (const tinygltf::Primitive& primitive : model.meshes[0].primitives) {
+    std::vector<AccessorFloats> attributes;
+    for (const char* name : {"POSITION", "NORMAL", "JOINTS_0", "WEIGHTS_0"}) {
+      Result<AccessorFloats> values =
+          readAccessorFloats(model, primitive.attributes.at(name), where);
+      EXPECT_TRUE(values) << values.error().message();
+      attributes.push_back(values ? std::move(*values) : AccessorFloats{});
+    }
+    for (std::size_t v = 0; v < attributes[0].count(); ++v) {
+      // Joints and weights as (joint, weight) pairs with weight > 0, sorted: the order of the
+      // influences is not part of the vertex.
+      std::vector<long> key;
+      for (int a = 0; a < 2; ++a) {
+        for (int c = 0; c < 3; ++c) {
+          key.push_back(std::lround(attributes[a].element(v)[c] * 1e5F));
+        }
+      }
+      std::vector<std::pair<long, long>> influences;
+      for (int c = 0; c < 4; ++c) {
+        const float weight = attributes[3].element(v)[c];
+        if (weight > 1e-4F) {
+          influences.emplace_back(std::lround(attributes[2].element(v)[c]),
+                                  std::lround(weight * 1e3F));
+        }
+      }
+      std::sort(influences.begin(), influences.end());
+      for (const auto& [joint, weight] : influences) {
+        key.insert(key.end(), {joint, weight});
+      }
+      vertices.insert(std::move(key));
+    }
+  }
+  return vertices;
+}
+
+// The skinned mesh of the wave: as many vertices as samples/wave.gltf has distinct ones, every
+// vertex's weights summing to 1, its one material, a skin over the bones.
+void expectWaveMesh(const fs::path& output, std::size_t sourceVertices) {
+  const Result<MotionFile> file = readMotionFile(output, ReadOptions{});
+  ASSERT_TRUE(file) << file.error().message();
+  const tinygltf::Model& model = file->gltf->model;
+  ASSERT_EQ(model.meshes.size(), 1U);
+  EXPECT_EQ(model.materials.size(), 1U);
+  ASSERT_EQ(model.skins.size(), 1U);
+  EXPECT_GE(model.skins[0].joints.size(), 20U);
+  std::size_t vertices = 0;
+  for (const tinygltf::Primitive& primitive : model.meshes[0].primitives) {
+    const Result<AccessorFloats> weights =
+        readAccessorFloats(model, primitive.attributes.at("WEIGHTS_0"), output.string());
+    ASSERT_TRUE(weights) << weights.error().message();
+    for (std::size_t v = 0; v < weights->count(); ++v) {
+      const float* w = weights->element(v);
+      ASSERT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0F, 1e-6F) << "vertex " << v;
+    }
+    vertices += weights->count();
+    EXPECT_EQ(primitive.attributes.count("NORMAL"), 1U);
+  }
+  EXPECT_EQ(vertices, sourceVertices);
+}
+
+TEST_F(FbxConversionTest, WaveMeshSurvivesFbxAndCollada) {
+  const fs::path original = test::sourceDir() / "samples/wave.gltf";
+  const Result<MotionFile> source = readMotionFile(original, ReadOptions{});
+  ASSERT_TRUE(source) << source.error().message();
+  const std::size_t sourceVertices =
+      distinctVertices(source->gltf->model, original.string()).size();
+  EXPECT_GT(sourceVertices, 500U);
+  for (const char* name : {"wave_m_yup.fbx", "wave_cm_zup.fbx", "wave_m_zup.dae"}) {
+    SCOPED_TRACE(name);
+    const test::CliResult result =
+        run(quoted(fbxData(name)) + " --emotion sad -q -o " + quoted(scratch_));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    expectWaveMesh(scratch_ / (fs::path(name).stem().string() + ".sad.glb"), sourceVertices);
+  }
+}
+
+// In a batch, a broken FBX fails alone (exit code 2, its reason in the summary, nothing written
+// for it) and the good file beside it is converted.
+TEST_F(FbxConversionTest, BrokenFbxFailsAloneInABatch) {
+  const test::CliResult result =
+      run(quoted(fbxData("broken/huge_property_count.fbx")) + " " +
+          quoted(fbxData("ascii_walk.fbx")) + " --emotion sad -o " + quoted(scratch_ / "out"));
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("huge_property_count.fbx: byte 27: node 'FBXHeaderExtension' "
+                            "claims 4294967280 properties in 5 bytes"),
+            std::string::npos)
+      << result.err;
+  EXPECT_TRUE(fs::exists(scratch_ / "out/ascii_walk.sad.glb"));
+  EXPECT_FALSE(fs::exists(scratch_ / "out/huge_property_count.sad.glb"));
+  EXPECT_FALSE(fs::exists(scratch_ / "out/huge_property_count.report.json"));
+}
+
+} // namespace
+} // namespace emotionize
