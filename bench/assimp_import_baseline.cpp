@@ -1,6 +1,8 @@
 // The baseline of the FBX benchmark (bench/run-fbx-benchmark, issue 18): Assimp alone importing
 // the file, with the importer settings and post-processing steps the FBX reader uses
-// (io/assimp_import.hpp), and nothing else.
+// (io/assimp_import.hpp), and nothing else; with emotionize's allocator settings
+// (cli/allocator_tuning.hpp), which alone make Assimp's import about twice as fast, so the ratio
+// measures emotionize's own work rather than malloc's configuration.
 //
 // Usage: assimp_import_baseline FILE.fbx   (prints the vertex and animation count; exit 1 on
 // failure)
@@ -9,6 +11,7 @@
 
 #include <assimp/scene.h>
 
+#include "cli/allocator_tuning.hpp"
 #include "io/assimp_import.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +19,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s FILE.fbx\n", argv[0]);
     return 2;
   }
+  emotionize::tuneAllocatorForClips();
   Assimp::Importer importer;
   emotionize::configureAssimpImporter(importer);
   const aiScene* scene = importer.ReadFile(argv[1], emotionize::kAssimpImportFlags);

@@ -442,6 +442,8 @@ def write_bench_character(path):
             for k in range(16):
                 bm.faces.new((rings[r][k], rings[r][(k + 1) % 16], rings[r + 1][(k + 1) % 16],
                               rings[r + 1][k]))
+    for face in bm.faces:
+        face.smooth = True  # one normal per vertex, as on a character's skin
     bm.to_mesh(mesh)
     bm.free()
     material = bpy.data.materials.new("Skin")
