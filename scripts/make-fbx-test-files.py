@@ -337,7 +337,47 @@ def export_dae(path):
                               limit_precision=False)
 
 
+def write_png(path, size=4):
+    """A small checkerboard PNG, written here (RGB, 8 bits, no filter)."""
+    import zlib
+
+    rows = b"".join(b"\x00" + b"".join(bytes((200, 120, 80) if (x + y) % 2 else (90, 60, 40))
+                                          for x in range(size)) for y in range(size))
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" +
+                     chunk(b"IHDR", struct.pack(">IIBBBBB", size, size, 8, 2, 0, 0, 0)) +
+                     chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+def export_textured_wave(path):
+    """The wave with a base-colour texture on its material, embedded in the FBX."""
+    reset_scene()
+    import_wave()
+    texture = path.with_suffix(".png")
+    write_png(texture)
+    material = bpy.data.materials["clay"]
+    nodes = material.node_tree.nodes
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = bpy.data.images.load(str(texture))
+    shader = next(node for node in nodes if node.type == "BSDF_PRINCIPLED")
+    material.node_tree.links.new(image.outputs["Color"], shader.inputs["Base Color"])
+    body = next(obj for obj in bpy.context.scene.objects if obj.type == "MESH")
+    body.data.uv_layers.new(name="UVMap")  # the wave has none; a texture needs coordinates
+    bpy.ops.export_scene.fbx(filepath=str(path), axis_up="Y", axis_forward="-Z",
+                             apply_scale_options="FBX_SCALE_UNITS",
+                             object_types={"ARMATURE", "MESH"}, add_leaf_bones=False,
+                             bake_anim=True, bake_anim_simplify_factor=0.0,
+                             bake_anim_use_nla_strips=False, bake_anim_use_all_actions=False,
+                             path_mode="COPY", embed_textures=True)
+    texture.unlink()
+
+
 def blender_exports():
+    export_textured_wave(OUT / "wave_textured.fbx")
     for sample, load in (("walk", import_walk), ("wave", import_wave)):
         for name, axes, centimetres in ((f"{sample}_m_yup", "yup", False),
                                         (f"{sample}_cm_zup", "zup", True)):

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <optional>
+#include <span>
 
 #include <assimp/material.h>
 
@@ -252,7 +255,7 @@ private:
       }
     }
     primitive.indices = buffer_.addIndices(indices);
-    primitive.material = material(mesh.mMaterialIndex);
+    primitive.material = material(mesh.mMaterialIndex, mesh.mTextureCoords[0] != nullptr);
     return primitive;
   }
 
@@ -309,9 +312,10 @@ private:
                     count, true);
   }
 
-  // The glTF material for Assimp material `index`, added on first use.
-  int material(unsigned index) {
-    if (const auto it = materials_.find(index); it != materials_.end()) {
+  // The glTF material for Assimp material `index`, added on first use; for a mesh without
+  // texture coordinates one without its texture (a texture needs them).
+  int material(unsigned index, bool textured) {
+    if (const auto it = materials_.find({index, textured}); it != materials_.end()) {
       return it->second;
     }
     const aiMaterial& source = *scene_.mMaterials[index];
@@ -334,12 +338,12 @@ private:
     }
     int twoSided = 0;
     material.doubleSided = source.Get(AI_MATKEY_TWOSIDED, twoSided) == AI_SUCCESS && twoSided != 0;
-    if (const std::optional<int> texture = baseColourTexture(source)) {
+    if (const std::optional<int> texture = textured ? baseColourTexture(source) : std::nullopt) {
       material.pbrMetallicRoughness.baseColorTexture.index = *texture;
     }
     model_.materials.push_back(std::move(material));
     const int gltfIndex = static_cast<int>(model_.materials.size()) - 1;
-    materials_[index] = gltfIndex;
+    materials_[{index, textured}] = gltfIndex;
     return gltfIndex;
   }
 
@@ -413,7 +417,7 @@ private:
   fs::path folder_;
   tg::Model model_;
   GltfBuffer buffer_;
-  std::map<unsigned, int> materials_;
+  std::map<std::pair<unsigned, bool>, int> materials_; // (Assimp material, textured) -> glTF
   std::map<std::string, int> images_;
   std::vector<std::string> notes_;
 };

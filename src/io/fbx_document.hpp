@@ -13,7 +13,7 @@
 // Materials: the ones the carried meshes use, each with its base colour (factor, and the
 // base-colour or diffuse texture when the file embeds it or it lies inside the input's folder:
 // PNG or JPEG bytes embedded in the output) and double-sidedness; a texture that cannot be
-// found is left out with a note.
+// found is left out with a note, and so is the texture of a mesh without texture coordinates.
 //
 // When the file has no skinned or rigid mesh, or a mesh cannot be carried (a bone that names no
 // joint, a vertex count over 2^32), `source` is null and a note says why: the writer then draws

@@ -1,6 +1,7 @@
 #include "io/fbx_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>

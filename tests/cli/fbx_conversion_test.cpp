@@ -281,6 +281,22 @@ TEST_F(FbxConversionTest, WaveMeshSurvivesFbxAndCollada) {
   }
 }
 
+// A textured character comes out textured, as .gltf when asked (--format works as for glTF
+// input), and valid.
+TEST_F(FbxConversionTest, TexturedFbxBecomesATexturedGltf) {
+  const test::CliResult result = run(quoted(fbxData("wave_textured.fbx")) +
+                                     " --emotion happy --format gltf -q -o " + quoted(scratch_));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const fs::path output = scratch_ / "wave_textured.happy.gltf";
+  const Json document = readJson(output);
+  ASSERT_EQ(document["images"].size(), 1U);
+  EXPECT_EQ(document["images"][0]["mimeType"], "image/png");
+  EXPECT_EQ(document["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"], 0);
+  const test::ValidatorReport report = test::validateGltfFile(output);
+  ASSERT_TRUE(report.failure.empty()) << report.failure;
+  EXPECT_EQ(report.errors + report.warnings, 0) << report.summary();
+}
+
 // In a batch, a broken FBX fails alone (exit code 2, its reason in the summary, nothing written
 // for it) and the good file beside it is converted.
 TEST_F(FbxConversionTest, BrokenFbxFailsAloneInABatch) {

@@ -93,6 +93,21 @@ TEST(FbxReader, SkinnedMeshBecomesAGltfDocumentAndABareSkeletonDoesNot) {
       << allNotes(*walk);
 }
 
+TEST(FbxReader, EmbeddedBaseColourTextureIsCarried) {
+  const Result<MotionFile> file = readMotionFile(fbxData("wave_textured.fbx"), ReadOptions{});
+  ASSERT_TRUE(file) << file.error().message();
+  ASSERT_NE(file->gltf, nullptr);
+  const tinygltf::Model& model = file->gltf->model;
+  ASSERT_EQ(model.materials.size(), 1U);
+  ASSERT_EQ(model.images.size(), 1U);
+  EXPECT_EQ(model.images[0].mimeType, "image/png");
+  EXPECT_TRUE(model.images[0].as_is);
+  EXPECT_EQ(std::string(model.images[0].image.begin(), model.images[0].image.begin() + 4),
+            "\x89PNG");
+  EXPECT_EQ(model.materials[0].pbrMetallicRoughness.baseColorTexture.index, 0);
+  EXPECT_EQ(model.meshes.at(0).primitives.at(0).attributes.count("TEXCOORD_0"), 1U);
+}
+
 TEST(FbxReader, AsciiFbxKeepsItsStackName) {
   const Result<MotionFile> file = readMotionFile(fbxData("ascii_walk.fbx"), ReadOptions{});
   ASSERT_TRUE(file) << file.error().message();

@@ -61,13 +61,23 @@ TEST(MotionReader, BvhErrorsPassThrough) {
 }
 
 TEST(MotionReader, UnknownExtensionIsAnError) {
-  const Result<MotionFile> file = readMotionFile("walk.fbx", {});
+  const Result<MotionFile> file = readMotionFile("walk.obj", {});
   ASSERT_FALSE(file.ok());
-  EXPECT_EQ(file.error().message(), "walk.fbx: expected a .bvh, .gltf or .glb file, found '.fbx'");
+  EXPECT_EQ(file.error().message(),
+            "walk.obj: expected a .bvh, .gltf, .glb, .fbx or .dae file, found '.obj'");
   const Result<MotionFile> bare = readMotionFile("dir/walk", {});
   ASSERT_FALSE(bare.ok());
   EXPECT_EQ(bare.error().message(),
-            "dir/walk: expected a .bvh, .gltf or .glb file, found no extension");
+            "dir/walk: expected a .bvh, .gltf, .glb, .fbx or .dae file, found no extension");
+}
+
+TEST(MotionReader, FbxAndDaeGoToTheFbxReader) {
+  for (const char* name : {"fbx/ascii_walk.fbx", "fbx/walk_m_zup.dae"}) {
+    const Result<MotionFile> file = readMotionFile(testData(name), {});
+    ASSERT_TRUE(file.ok()) << file.error().message();
+    EXPECT_EQ(file->format,
+              std::string(name).ends_with(".fbx") ? MotionFormat::fbx : MotionFormat::collada);
+  }
 }
 
 TEST(MotionReader, GltfAndGlbGoToTheGltfReader) {

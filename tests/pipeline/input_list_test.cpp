@@ -98,6 +98,8 @@ TEST_F(InputListTest, MotionExtensionsAreCaseInsensitive) {
   EXPECT_TRUE(hasMotionExtension("a.BVH"));
   EXPECT_TRUE(hasMotionExtension("a.Gltf"));
   EXPECT_TRUE(hasMotionExtension("a.glb"));
+  EXPECT_TRUE(hasMotionExtension("a.FBX"));
+  EXPECT_TRUE(hasMotionExtension("a.dae"));
   EXPECT_FALSE(hasMotionExtension("a.bin"));
   EXPECT_FALSE(hasMotionExtension("bvh"));
 }
