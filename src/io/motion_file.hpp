@@ -13,7 +13,7 @@
 
 namespace emotionize {
 
-enum class MotionFormat { bvh, gltf, glb };
+enum class MotionFormat { bvh, gltf, glb, fbx, collada };
 
 struct GltfSource; // defined in io/gltf_source.hpp
 struct BvhLayout;  // defined in io/bvh_layout.hpp
