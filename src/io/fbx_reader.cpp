@@ -102,17 +102,19 @@ bool finiteTrack(const SamplerTrack& track) {
                      [](float v) { return std::isfinite(v); });
 }
 
-std::string animationName(const aiAnimation& animation, unsigned index) {
+// The stack's own name without Assimp's "AnimStack::" prefix; "" when it has none.
+std::string stackName(const aiAnimation& animation) {
   std::string name = animation.mName.C_Str();
   constexpr std::string_view kPrefix = "AnimStack::";
   if (name.rfind(kPrefix, 0) == 0) {
     name.erase(0, kPrefix.size());
   }
-  return name.empty() ? "animation" + std::to_string(index) : name;
+  return name;
 }
 
 struct AnimationClip {
   Clip clip;
+  std::string own_name; // the stack's name, "" when the file gives none
   std::string note;
   bool animatesJoints = false;
 };
@@ -122,7 +124,8 @@ Result<AnimationClip> readAnimation(const aiScene& scene, const AssimpJoints& jo
   const aiAnimation& animation = *scene.mAnimations[index];
   AnimationClip out;
   Clip& clip = out.clip;
-  clip.name = animationName(animation, index);
+  out.own_name = stackName(animation);
+  clip.name = out.own_name.empty() ? "animation" + std::to_string(index) : out.own_name;
   clip.skeleton = joints.skeleton;
   const std::string label = "animation " + std::to_string(index) + " '" + clip.name + "'";
   const double ticks = animation.mTicksPerSecond > 0.0 ? animation.mTicksPerSecond : 1.0;
@@ -259,6 +262,7 @@ Result<MotionFile> readFbx(const std::filesystem::path& path) {
     }
     out.notes.push_back(std::move(clip->note));
     if (clip->animatesJoints) {
+      out.clip_names.push_back(clip->own_name);
       out.clips.push_back(std::move(clip->clip));
     }
   }
