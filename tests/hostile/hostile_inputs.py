@@ -427,26 +427,34 @@ def case_environment():
     print("ok   stale temporaries removed")
 
     # SIGINT always ends the run as killed by SIGINT (a shell shows 130), whenever it comes.
-    for i in range(8):
+    takes = 60
+    for i in range(takes):
         copy_sample("walk.bvh", d, f"take{i}.bvh")
-    for delay in (0.05, 0.2, 0.4, 0.8):
+    interrupted = 0
+    for delay in (0.0, 0.005, 0.02, 0.05):
         folder = os.path.join(d, f"int{delay}")
-        p = subprocess.Popen([BINARY] + [f"take{i}.bvh" for i in range(8)] +
+        p = subprocess.Popen([BINARY] + [f"take{i}.bvh" for i in range(takes)] +
                              ["-j", "2", "-q", "-o", folder], cwd=d, stderr=subprocess.PIPE)
+        # From the first output on, so the signal meets writes in flight on any machine.
+        while p.poll() is None and not (os.path.isdir(folder) and os.listdir(folder)):
+            time.sleep(0.001)
         time.sleep(delay)
         if p.poll() is not None:
-            print(f"skip SIGINT after {delay} s: the run had ended")
+            print(f"skip SIGINT {delay} s after the first output: the run had ended")
             continue
+        interrupted += 1
         p.send_signal(signal.SIGINT)
         _, err = p.communicate(timeout=60)
         if p.returncode != -signal.SIGINT:
-            fail(f"SIGINT after {delay} s", f"returncode {p.returncode}, expected killed by "
+            fail(f"SIGINT +{delay} s", f"returncode {p.returncode}, expected killed by "
                  f"SIGINT; stderr {err[-300:]!r}")
         if os.path.isdir(folder):
             for name in os.listdir(folder):
                 if name.startswith("."):
-                    fail(f"SIGINT after {delay} s", f"temporary left: {name}")
-        print(f"ok   SIGINT after {delay} s")
+                    fail(f"SIGINT +{delay} s", f"temporary left: {name}")
+        print(f"ok   SIGINT {delay} s after the first output")
+    if interrupted == 0:
+        fail("SIGINT", "every run ended before the signal; the batch is too short")
 
 
 def case_task_limit():
