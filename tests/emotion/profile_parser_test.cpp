@@ -73,7 +73,8 @@ TEST(ProfileParser, MissingNameAndSyntaxErrors) {
   EXPECT_EQ(errorOf(R"({"description": "x"})"), "sad.json: /name: missing required key");
   const std::string syntax =
       errorOf("{\n  \"name\": \"sad\",\n  \"speed\": {\"tempo_factor\": }\n}");
-  EXPECT_EQ(syntax.rfind("sad.json:3:", 0), 0U) << syntax;
+  EXPECT_EQ(syntax.rfind("sad.json: invalid JSON: parse error at line 3, column 29", 0), 0U)
+      << syntax;
   EXPECT_NE(syntax.find("invalid JSON"), std::string::npos) << syntax;
 }
 

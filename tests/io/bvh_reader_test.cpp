@@ -234,7 +234,7 @@ TEST(BvhReader, MissingFileAndFolderAreErrors) {
   const Result<MotionFile> file = readBvh(path, {});
   ASSERT_FALSE(file.ok());
   EXPECT_EQ(file.error().message(),
-            path.string() + ": cannot read the file: No such file or directory");
+            path.string() + ": cannot open the file: No such file or directory");
   const Result<MotionFile> folder = readBvh(testData("bvh"), {});
   ASSERT_FALSE(folder.ok());
   EXPECT_EQ(folder.error().message(),

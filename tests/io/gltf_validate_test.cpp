@@ -182,7 +182,8 @@ TEST(GltfBroken, MissingFileNamesItsPath) {
   const std::filesystem::path path = test::testData("gltf/broken/no_such_file.gltf");
   const Result<MotionFile> file = readGltf(path);
   ASSERT_FALSE(file.ok());
-  EXPECT_EQ(file.error().message(), path.string() + ": cannot open the file");
+  EXPECT_EQ(file.error().message(),
+            path.string() + ": cannot open the file: No such file or directory");
 }
 
 } // namespace

@@ -97,7 +97,8 @@ TEST_F(MappingFile, InvalidJsonNamesLineAndColumn) {
 TEST_F(MappingFile, MissingFileAndNonObject) {
   const Result<MappingOverrides> missing = readMappingFile("/nonexistent/rig.json");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().message(), "/nonexistent/rig.json: cannot open the file");
+  EXPECT_EQ(missing.error().message(),
+            "/nonexistent/rig.json: cannot open the file: No such file or directory");
   const std::filesystem::path path = write("list.json", R"(["hips"])");
   const Result<MappingOverrides> list = readMappingFile(path);
   ASSERT_FALSE(list.ok());

@@ -84,7 +84,8 @@ TEST_F(InputListTest, FileNamedTwiceIsProcessedOnceAndReportedSkipped) {
 TEST_F(InputListTest, MissingListFileIsAnError) {
   auto list = collectInputs({"@" + at("nope.txt")}, noStdin_);
   ASSERT_FALSE(list.ok());
-  EXPECT_EQ(list.error().message(), at("nope.txt") + ": cannot open the input list");
+  EXPECT_EQ(list.error().message(),
+            at("nope.txt") + ": cannot open the file: No such file or directory");
 }
 
 TEST_F(InputListTest, NoMotionFileAtAllIsAnError) {
