@@ -50,8 +50,7 @@ TEST_F(ConvertErrorsTest, UnknownEmotion) {
 TEST_F(ConvertErrorsTest, MissingProfileFile) {
   expectUsageError("--emotion " + quoted(scratch_ / "proud.json"),
                    "error: " + (scratch_ / "proud.json").string() +
-                       ": cannot open the emotion "
-                       "profile");
+                       ": cannot open the file: No such file or directory");
 }
 
 TEST_F(ConvertErrorsTest, BadProfileFile) {
@@ -98,7 +97,8 @@ TEST_F(ConvertErrorsTest, BadNamePattern) {
 
 TEST_F(ConvertErrorsTest, MissingListFile) {
   expectUsageError("@" + quoted(scratch_ / "list.txt"),
-                   "error: " + (scratch_ / "list.txt").string() + ": cannot open the input list");
+                   "error: " + (scratch_ / "list.txt").string() +
+                       ": cannot open the file: No such file or directory");
 }
 
 TEST_F(ConvertErrorsTest, OutputThatWouldOverwriteTheInputIsRefused) {
