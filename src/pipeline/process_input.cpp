@@ -21,6 +21,7 @@
 #include "pipeline/interrupt.hpp"
 #include "pipeline/preview_output.hpp"
 #include "pipeline/report.hpp"
+#include "pipeline/report_json.hpp"
 #include "pipeline/upright.hpp"
 #include "preview/measured_change.hpp"
 #include "quality/limits.hpp"

@@ -188,9 +188,12 @@ Result<PreviewRow> variantRow(const std::string& name, const ordered_json& entry
   if (!file) {
     return file.error();
   }
-  const Clip* clip = clipNamed(*file, source.clip.name);
+  // The variant's animation in its file (emotions.<name>.animation; reports without it name the
+  // variant as its source).
+  const std::string animationName = entry.value("animation", source.clip.name);
+  const Clip* clip = clipNamed(*file, animationName);
   if (clip == nullptr) {
-    return Error{path.string(), "no animation '" + source.clip.name + "'"};
+    return Error{path.string(), "no animation '" + animationName + "'"};
   }
   Result<HumanoidMapping> mapping = mappingFor(report, clip->skeleton, reportPath, path);
   if (!mapping) {

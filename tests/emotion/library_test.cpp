@@ -108,7 +108,7 @@ TEST(Library, LoadsAUserProfileByPathAndNamesItInErrors) {
   const Result<EmotionProfile> missing = loadEmotion((dir / "none.json").string());
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().message(),
-            (dir / "none.json").string() + ": cannot open the emotion profile");
+            (dir / "none.json").string() + ": cannot open the file: No such file or directory");
   std::filesystem::remove_all(dir);
 }
 

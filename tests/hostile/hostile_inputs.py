@@ -263,7 +263,7 @@ def case_files():
     check("fifo as profile", ["walk.bvh", "--emotion", "./pipe.json", "-o", "out"], d, 1,
           "pipe.json: expected a regular file, found a FIFO", timeout=30)
     check("fifo as input", ["pipe.json", "-o", "out"], d, 2,
-          "expected a .bvh, .gltf or .glb file", timeout=30)
+          "expected a .bvh, .gltf, .glb, .fbx or .dae file", timeout=30)
     os.mkfifo(os.path.join(d, "pipe.bvh"))
     check("fifo as BVH input", ["pipe.bvh", "-o", "out"], d, 2,
           "pipe.bvh: expected a regular file, found a FIFO", timeout=30)

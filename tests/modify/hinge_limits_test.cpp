@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/pose.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "modify/chain.hpp"
 #include "modify/hinge_limits.hpp"
 #include "modify/range.hpp"
@@ -98,7 +99,9 @@ TEST(HingeLimits, TheChainNeverBendsAHingePastStraight) {
   wide.name = "wide";
   wide.range.scale_A = 2.0;
   wide.range.scale_C = 2.0;
-  const auto result = applyEmotion(h.clip, h.mapping, h.segmentation, wide, {});
+  const Result<PreparedClip> input = prepareClip(h.clip, h.mapping, h.segmentation);
+  ASSERT_TRUE(input.ok()) << input.error().message();
+  const auto result = applyEmotion(*input, wide, {});
   ASSERT_TRUE(result.ok()) << result.error().message();
   const std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
   for (const std::vector<float>& hinge : flexions(result->clip, limits)) {

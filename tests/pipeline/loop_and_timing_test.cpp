@@ -13,6 +13,7 @@
 
 #include "core/pose.hpp"
 #include "emotion/library.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "io/motion_reader.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "modify/chain.hpp"
@@ -57,8 +58,9 @@ std::vector<Variant> variants(const Input& in, const std::string& name) {
     for (const double intensity : {1.0, 2.0}) {
       ChainOptions options;
       options.intensity = intensity;
-      Result<EmotionResult> result =
-          applyEmotion(in.clip, in.mapping, in.segmentation, *profile, options);
+      const Result<PreparedClip> input = prepareClip(in.clip, in.mapping, in.segmentation);
+      EXPECT_TRUE(input.ok()) << input.error().message();
+      Result<EmotionResult> result = applyEmotion(*input, *profile, options);
       EXPECT_TRUE(result.ok()) << result.error().message();
       applyConstraints(result->clip, in.clip, result->warp, in.mapping, in.segmentation, {});
       out.push_back({std::move(result->clip),

@@ -29,7 +29,7 @@ TEST(ReportJson, RoundsEachQuantityToItsDecimals) {
   EmotionSummary summary;
   summary.duration_before_s = 1.234567;
   summary.periods.push_back({PeriodCategory::outgoing, 0.0, 0.123456, 0.0, 0.0, std::nullopt});
-  const auto json = emotionToJson("walk.sad.glb", summary, std::nullopt);
+  const auto json = emotionToJson("walk.sad.glb", "walk_sad", summary, std::nullopt, std::nullopt);
   EXPECT_DOUBLE_EQ(json["duration_s"]["before"].get<double>(), 1.2346);
   EXPECT_DOUBLE_EQ(json["periods"][0]["source_end_s"].get<double>(), 0.1235);
   EXPECT_TRUE(json["periods"][0]["time_factor"].is_null()) << "no output length";

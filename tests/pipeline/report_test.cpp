@@ -72,7 +72,8 @@ struct SyntheticReport {
     ConstraintResult constraints =
         applyConstraints(variant->clip, body.clip, variant->warp, body.mapping, segmentation,
                          {{Role::rightHand, 0.6, true, false}, {Role::head, 0.6, true, false}});
-    ReportEmotion emotion{"sad", "swing.sad.glb", variant->summary, std::move(constraints)};
+    ReportEmotion emotion{
+        "sad", "swing.sad.glb", "Swing_sad", variant->summary, std::move(constraints), {}};
     report = buildReport("clips/Swing.BVH", mappingToJson(body.mapping, body.clip.skeleton),
                          {{&body.clip, &segmentation, {emotion}}});
   }
@@ -141,8 +142,8 @@ TEST(Report, KeysComeInTheDocumentedOrder) {
   EXPECT_EQ(animation["main_effector"]["joint"], "Hand_R");
   const ordered_json& sad = animation["emotions"]["sad"];
   EXPECT_EQ(keys(sad),
-            (std::vector<std::string>{"output", "profile", "intensity", "domains", "fps",
-                                      "duration_s", "periods", "measured", "constraints"}));
+            (std::vector<std::string>{"output", "animation", "profile", "intensity", "domains",
+                                      "fps", "duration_s", "periods", "measured", "constraints"}));
   EXPECT_EQ(sad["output"], "swing.sad.glb");
   EXPECT_EQ(
       keys(sad["constraints"]),

@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include "emotion/library.hpp"
+#include "emotion/prepared_clip.hpp"
 #include "io/bvh_reader.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "modify/chain.hpp"
@@ -79,14 +80,15 @@ TEST_P(SharedLegs, HingesStayBentTheRightWayAndTheIkAddsNoSpin) {
   const Result<HumanoidMapping> mapping = mapHumanoid(source, {});
   ASSERT_TRUE(mapping.ok()) << mapping.error().message();
   const Segmentation segmentation = segmentClip(source, *mapping, {});
+  const Result<PreparedClip> input = prepareClip(source, *mapping, segmentation);
+  ASSERT_TRUE(input.ok()) << input.error().message();
   for (const char* emotion : {"sad", "angry", "happy"}) {
     const Result<EmotionProfile> profile = loadEmotion(emotion);
     ASSERT_TRUE(profile.ok()) << profile.error().message();
     for (const double intensity : {1.0, 2.0}) {
       ChainOptions options;
       options.intensity = intensity;
-      Result<EmotionResult> result =
-          applyEmotion(source, *mapping, segmentation, *profile, options);
+      Result<EmotionResult> result = applyEmotion(*input, *profile, options);
       ASSERT_TRUE(result.ok()) << result.error().message();
       const LegNumbers before = legNumbers(
           measureMotionQuality(source, result->clip, result->warp, *mapping, segmentation));
