@@ -336,7 +336,7 @@ Result<PreviewInput> previewFromReport(const fs::path& reportPath,
   const GltfContainer container =
       input->format == MotionFormat::gltf ? GltfContainer::gltf : GltfContainer::glb;
   Result<std::vector<unsigned char>> gltf =
-      encodeGltf({*clip}, input->gltf.get(), {container, true});
+      encodeGltf({*clip}, input->gltf.get(), {container, true, {}, {}});
   if (!gltf) {
     return gltf.error();
   }
