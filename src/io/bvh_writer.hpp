@@ -22,8 +22,8 @@
 // variant swings further) continue the track. In gimbal lock (the middle angle at +-90 degrees)
 // the last angle is 0, as exporters write it, and the first takes the whole turn. Precision: the
 // clip's float quaternions give about 1e-5 degrees, divided by the cosine of the middle angle
-// (Euler angles are that ill-conditioned near gimbal lock). Frame Time is 1 / fps (9 significant digits). Other
-// numbers have 6 decimals (trailing zeros dropped).
+// (Euler angles are that ill-conditioned near gimbal lock). Frame Time is 1 / fps (9 significant
+// digits). Other numbers have 6 decimals (trailing zeros dropped).
 //
 // Errors: a joint whose rotation channels repeat an axis, a clip without frames, a clip whose
 // joint count differs from the layout's.

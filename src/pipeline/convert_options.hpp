@@ -12,8 +12,8 @@
 namespace emotionize {
 
 struct ConvertOptions {
-  // Files, directories (searched recursively for .bvh .gltf .glb .fbx .dae), "@list.txt" (one path per
-  // line) or "-" (the list on standard input).
+  // Files, directories (searched recursively for .bvh .gltf .glb .fbx .dae), "@list.txt" (one path
+  // per line) or "-" (the list on standard input).
   std::vector<std::string> inputs;
   // Shipped emotion names or profile paths; empty = every shipped emotion except neutral.
   std::vector<std::string> emotions;
