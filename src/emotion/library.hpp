@@ -3,7 +3,8 @@
 //
 // Lookup of a name ("sad"): <directory of the executable>/../share/emotionize/emotions/sad.json
 // (an installed tool), then build::kSourceEmotionsDir (the source tree's emotions/, from the
-// generated build_config.hpp). Anything containing a '/' or ending in ".json" is a path to a profile file.
+// generated build_config.hpp). Anything containing a '/' or ending in ".json" is a path to a
+// profile file.
 
 #include <filesystem>
 #include <string>
