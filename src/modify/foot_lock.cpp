@@ -138,6 +138,21 @@ glm::vec3 sourceBendDirection(const WarpedSource& warped, int k, const LegChain&
                             hingeAxisModel(*leg.knee, warped.model(k, leg.chain.lower).rotation));
 }
 
+// Where the chain's end goes at output frame k: the time-warped source's foot; for a detached
+// foot, the leaf's place relative to the output's foot joint as the source has it relative to
+// its own (the foot is not moved by the chain; `model` is scratch space).
+glm::vec3 footTarget(const Skeleton& skeleton, std::span<const Transform> local,
+                     const WarpedSource& warped, int k, const LegChain& leg,
+                     std::vector<Transform>& model) {
+  const glm::vec3 sourceEnd = warped.model(k, leg.chain.end).translation;
+  if (leg.detached_foot < 0) {
+    return sourceEnd;
+  }
+  ancestorsToModel(skeleton, local, leg.detached_foot, model);
+  return model[leg.detached_foot].translation + sourceEnd -
+         warped.model(k, leg.detached_foot).translation;
+}
+
 } // namespace
 
 std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& skeleton,
@@ -148,21 +163,25 @@ std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& 
         roles.side,
         {mapping.joint(roles.upper), mapping.joint(roles.lower), mapping.joint(roles.foot)},
         mapping.joint(roles.toes),
-        std::nullopt};
-    if (!isChain(skeleton, leg.chain)) {
-      continue;
-    }
-    if (leg.toes >= skeleton.size()) {
-      leg.toes = -1;
-    }
+        std::nullopt,
+        -1};
     for (const HingeLimit& hinge : limits) {
-      if (hinge.chain.upper == leg.chain.upper && hinge.chain.lower == leg.chain.lower &&
-          hinge.chain.end == leg.chain.end) {
+      if (hinge.role == roles.lower && hinge.chain.upper == leg.chain.upper &&
+          hinge.chain.lower == leg.chain.lower &&
+          (hinge.chain.end == leg.chain.end || hinge.detached_end == leg.chain.end)) {
+        leg.chain = hinge.chain;
+        leg.detached_foot = hinge.detached_end;
         leg.knee = hinge.axis;
         // A foot kept out of the floor or on its footprint may fold the knee as far as it
         // must; only straightening is limited.
         leg.knee->max_flexion_rad = glm::pi<float>();
       }
+    }
+    if (!isChain(skeleton, leg.chain)) {
+      continue;
+    }
+    if (leg.toes >= skeleton.size()) {
+      leg.toes = -1;
     }
     legs.push_back(leg);
   }
@@ -172,7 +191,8 @@ std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& 
 std::vector<int> warpedSourceJoints(const std::vector<LegChain>& legs) {
   std::vector<int> joints;
   for (const LegChain& leg : legs) {
-    joints.insert(joints.end(), {leg.chain.upper, leg.chain.lower, leg.chain.end, leg.toes});
+    joints.insert(joints.end(),
+                  {leg.chain.upper, leg.chain.lower, leg.chain.end, leg.toes, leg.detached_foot});
   }
   return joints;
 }
@@ -221,6 +241,11 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
     const std::span<Transform> local(output.frames.data() + static_cast<size_t>(k) * joints,
                                      static_cast<size_t>(joints));
     std::vector<float> weight(legs.size(), 0.0F);
+    for (size_t i = 0; i < legs.size(); ++i) {
+      if (legs[i].detached_foot >= 0) {
+        weight[i] = 1.0F; // held to its foot throughout
+      }
+    }
     for (const LockedContact& c : locked) {
       if (c.leg < 0) {
         continue;
@@ -234,12 +259,15 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
       }
     }
 
+    std::vector<glm::vec3> targets(legs.size());
+    for (size_t i = 0; i < legs.size(); ++i) {
+      targets[i] = footTarget(output.skeleton, local, warped, k, legs[i], model);
+    }
     float drop = 0.0F;
     for (size_t i = 0; i < legs.size(); ++i) {
       if (weight[i] > 0.0F) {
         ancestorsToModel(output.skeleton, local, legs[i].chain.end, model);
-        const glm::vec3 target = warped.model(k, legs[i].chain.end).translation;
-        drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i], target, up));
+        drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i], targets[i], up));
       }
     }
     if (drop > 0.0F && hips >= 0 && hips < joints) {
@@ -252,8 +280,9 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
       }
       const LegChain& leg = legs[i];
       const Transform& sourceFoot = warped.model(k, leg.chain.end);
-      ChainGoal goal{sourceFoot.translation, std::nullopt, weight[i], std::nullopt, std::nullopt};
-      if (leg.toes >= 0) {
+      ChainGoal goal{targets[i], std::nullopt, weight[i], std::nullopt, std::nullopt};
+      const bool ownsToes = leg.toes >= 0 && leg.detached_foot < 0;
+      if (ownsToes) {
         goal.end_rotation = sourceFoot.rotation;
       }
       if (leg.knee) {
@@ -261,7 +290,7 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
         goal.pole_direction = sourceBendDirection(warped, k, leg);
       }
       reachWithChain(output.skeleton, local, leg.chain, goal);
-      if (leg.toes >= 0) {
+      if (ownsToes) {
         local[leg.toes].rotation = glm::normalize(glm::slerp(
             local[leg.toes].rotation,
             alignHemisphere(warped.local(k, leg.toes).rotation, local[leg.toes].rotation),

@@ -10,7 +10,7 @@
 // When a planted leg cannot reach, the hips joint is lowered along the vertical (verticalAxis of
 // the character's up) (by at most a quarter of the leg length). Afterwards no foot or toe joint of
 // either leg is below the lowest height it has in the source or the time-warped source (the
-// source's floor level).
+// source's floor level). A leg with a detached foot (LegChain) is held to its foot throughout.
 //
 // Only thigh, shin, foot and toe local rotations and the hips joint's local translation change;
 // horizontal root motion stays the source's, retimed by the warp, so the planted feet and the
@@ -33,14 +33,21 @@ namespace emotionize {
 
 struct LegChain {
   Side side = Side::left;
-  IkChain chain;                 // upperLeg, lowerLeg, foot
+  IkChain chain;                 // upperLeg, lowerLeg, foot (or the shin's leaf, below)
   int toes = -1;                 // -1 when the rig maps no toes
-  std::optional<HingeAxis> knee; // the knee's hinge, when the source bends it (else the IK
-                                 // takes the bend plane from the positions)
+  std::optional<HingeAxis> knee; // the knee's hinge (modify/hinge_limits.hpp; without one the
+                                 // IK takes the bend plane from the positions)
+  // The foot joint when it is not the shin's descendant (a foot driven by an IK control, as in
+  // RobotExpressive): the chain then ends at the shin's leaf where the foot is, and at every
+  // output frame the pass puts that leaf where the output's foot is (offset as in the
+  // time-warped source), as the source's rig did, so scaled legs never come apart from their
+  // feet. -1 for an ordinary leg.
+  int detached_foot = -1;
 };
 
-// The legs whose upperLeg, lowerLeg and foot roles are mapped and form a chain, with their
-// knees' hinges among `limits` (modify/hinge_limits.hpp measureHingeLimits).
+// The legs whose upperLeg, lowerLeg and foot roles are mapped and form a chain (directly or
+// through the shin's leaf at a detached foot), with their knees' hinges among `limits`
+// (modify/hinge_limits.hpp measureHingeLimits, which finds that leaf).
 [[nodiscard]] std::vector<LegChain> legChains(const HumanoidMapping& mapping,
                                               const Skeleton& skeleton,
                                               const std::vector<HingeLimit>& limits);

@@ -10,17 +10,53 @@ namespace {
 
 struct HingeRoles {
   Role upper, lower, end;
+  bool knee;
 };
 constexpr HingeRoles kHingeRoles[] = {
-    {Role::leftUpperLeg, Role::leftLowerLeg, Role::leftFoot},
-    {Role::rightUpperLeg, Role::rightLowerLeg, Role::rightFoot},
-    {Role::leftUpperArm, Role::leftLowerArm, Role::leftHand},
-    {Role::rightUpperArm, Role::rightLowerArm, Role::rightHand},
+    {Role::leftUpperLeg, Role::leftLowerLeg, Role::leftFoot, true},
+    {Role::rightUpperLeg, Role::rightLowerLeg, Role::rightFoot, true},
+    {Role::leftUpperArm, Role::leftLowerArm, Role::leftHand, false},
+    {Role::rightUpperArm, Role::rightLowerArm, Role::rightHand, false},
 };
 
 // A chain whose mean bend normal is shorter than this (the sine of its typical flexion) is
-// held too straight for its axis to be known.
-const float kMinMeanBend = std::sin(glm::radians(3.0F));
+// held too straight for its axis to be known (the quality measure's threshold too).
+const float kMinMeanBend = std::sin(glm::radians(5.0F));
+// A detached end's leaf lies on average within this fraction of the lower bone from the end.
+constexpr float kLeafTolerance = 0.1F;
+
+// For an end joint that is not the lower joint's descendant: the lower joint's descendant
+// whose source positions lie nearest the end's on average (the shin's tip under an IK-driven
+// foot), or -1 when none comes within kLeafTolerance of the lower bone's length.
+int leafAtDetachedEnd(const Clip& source, const IkChain& chain) {
+  std::vector<int> candidates;
+  for (int j = chain.lower + 1; j < source.skeleton.size(); ++j) {
+    if (isChain(source.skeleton, {chain.upper, chain.lower, j})) {
+      candidates.push_back(j);
+    }
+  }
+  std::vector<double> distance(candidates.size(), 0.0);
+  double boneLength = 0.0;
+  std::vector<Transform> model;
+  std::vector<Transform> endModel;
+  for (int k = 0; k < source.frameCount(); ++k) {
+    const std::span<const Transform> pose = framePose(source, k);
+    ancestorsToModel(source.skeleton, pose, chain.end, endModel);
+    const glm::vec3 end = endModel[chain.end].translation;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      ancestorsToModel(source.skeleton, pose, candidates[i], model);
+      distance[i] += glm::length(model[candidates[i]].translation - end);
+      if (i == 0) {
+        boneLength += glm::length(end - model[chain.lower].translation);
+      }
+    }
+  }
+  const auto nearest = std::min_element(distance.begin(), distance.end());
+  if (nearest == distance.end() || *nearest > kLeafTolerance * boneLength) {
+    return -1;
+  }
+  return candidates[static_cast<size_t>(nearest - distance.begin())];
+}
 
 // Soft limit of `x` beyond `start` towards `limit` (below it when `below`, else above):
 // unchanged up to `start`, then an exponential approach with slope 1 at `start` that never
@@ -46,8 +82,17 @@ std::vector<HingeLimit> measureHingeLimits(const Clip& source, const HumanoidMap
     hinge.role = roles.lower;
     hinge.chain = {mapping.joint(roles.upper), mapping.joint(roles.lower),
                    mapping.joint(roles.end)};
-    if (!isChain(source.skeleton, hinge.chain) || source.frameCount() == 0) {
+    const auto mapped = [&](int j) { return j >= 0 && j < source.skeleton.size(); };
+    if (source.frameCount() == 0 || !mapped(hinge.chain.upper) || !mapped(hinge.chain.lower) ||
+        !mapped(hinge.chain.end)) {
       continue;
+    }
+    if (!isChain(source.skeleton, hinge.chain)) {
+      hinge.detached_end = hinge.chain.end;
+      hinge.chain.end = leafAtDetachedEnd(source, hinge.chain);
+      if (hinge.chain.end < 0) {
+        continue;
+      }
     }
     const IkChain& c = hinge.chain;
     std::vector<Transform> upper, lower, end; // model transforms per frame
@@ -64,10 +109,12 @@ std::vector<HingeLimit> measureHingeLimits(const Clip& source, const HumanoidMap
                glm::cross(glm::normalize(upperBone), glm::normalize(lowerBone));
       }
     }
-    if (glm::length(sum) < kMinMeanBend * static_cast<float>(source.frameCount())) {
-      continue;
+    if (glm::length(sum) >= kMinMeanBend * static_cast<float>(source.frameCount())) {
+      hinge.axis.in_lower = glm::normalize(sum);
+    } else {
+      const glm::vec3 anatomical = roles.knee ? -mapping.frame.right : mapping.frame.right;
+      hinge.axis.in_lower = glm::normalize(glm::inverse(lower.front().rotation) * anatomical);
     }
-    hinge.axis.in_lower = glm::normalize(sum);
     hinge.source_min_rad = glm::pi<float>();
     hinge.source_max_rad = -glm::pi<float>();
     for (size_t k = 0; k < upper.size(); ++k) {

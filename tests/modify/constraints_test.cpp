@@ -15,6 +15,7 @@
 #include "modify/chain.hpp"
 #include "modify/constraints.hpp"
 #include "modify/foot_drift.hpp"
+#include "modify/hinge_limits.hpp"
 #include "segment/segmenter.hpp"
 #include "support/test_paths.hpp"
 
@@ -482,6 +483,78 @@ INSTANTIATE_TEST_SUITE_P(
                       "bandai-namco/neutral-batch/dataset-2_walk-turn-right_normal_002.bvh",
                       "bandai-namco/neutral-batch/dataset-2_walk-turn-right_normal_003.bvh",
                       "bandai-namco/neutral-batch/dataset-2_walk-turn-right_normal_004.bvh"));
+
+// The walker rigged as RobotExpressive is: the left foot (and its toes) a root of its own, as
+// an IK control, and the shin ending in a leaf "l_shin_end" where the foot is. The source pose
+// is the walker's, joint for joint.
+Walker withDetachedLeftFoot(const Walker& w) {
+  Walker robot;
+  Skeleton& s = robot.clip.skeleton;
+  const int oldFoot = w.clip.skeleton.find("l_foot");
+  for (int j = 0; j < w.clip.skeleton.size(); ++j) {
+    s.add(w.clip.skeleton.names[j], j == oldFoot ? -1 : w.clip.skeleton.parents[j],
+          w.clip.skeleton.rest[j]);
+  }
+  const int shin = s.find("l_shin");
+  const int leaf = s.add("l_shin_end", shin, Transform{{0.0F, -kShin, 0.0F}});
+  robot.clip.fps = w.clip.fps;
+  robot.clip.resizeFrames(w.clip.frameCount());
+  for (int k = 0; k < w.clip.frameCount(); ++k) {
+    const std::vector<Transform> model = modelPose(w.clip, k);
+    for (int j = 0; j < w.clip.skeleton.size(); ++j) {
+      robot.clip.local(k, j) = j == oldFoot ? model[oldFoot] : w.clip.local(k, j);
+    }
+    robot.clip.local(k, leaf) = Transform{{0.0F, -kShin, 0.0F}};
+  }
+  robot.mapping = w.mapping;
+  robot.segmentation = w.segmentation;
+  return robot;
+}
+
+// Where the shin's leaf is from the foot it should carry, metres, at the worst frame.
+float worstLeafGap(const Clip& clip) {
+  float worst = 0.0F;
+  for (int k = 0; k < clip.frameCount(); ++k) {
+    const std::vector<Transform> model = modelPose(clip, k);
+    worst = std::max(worst, glm::length(model[clip.skeleton.find("l_shin_end")].translation -
+                                        model[clip.skeleton.find("l_foot")].translation));
+  }
+  return worst;
+}
+
+TEST(Constraints, ALegWhoseFootIsAnIkControlStaysOnItsFoot) {
+  const Walker robot = withDetachedLeftFoot(makeWalker());
+  ASSERT_LT(worstLeafGap(robot.clip), 1e-4F); // the source's rig keeps shin and foot together
+  // Range scaling turns thigh and shin; the foot, under no leg joint, stays where it was.
+  Clip output = robot.clip;
+  for (int k = 0; k < output.frameCount(); ++k) {
+    const float wave = std::sin(static_cast<float>(k) * 0.21F);
+    for (const char* name : {"l_thigh", "l_shin"}) {
+      Transform& t = output.local(k, output.skeleton.find(name));
+      t.rotation = glm::normalize(t.rotation * glm::angleAxis(0.4F * wave, glm::vec3(1, 0, 0)));
+    }
+  }
+  ASSERT_GT(worstLeafGap(output), 0.1F);
+  const ConstraintResult result = applyConstraints(output, robot.clip, identityWarp(output),
+                                                   robot.mapping, robot.segmentation, {});
+  EXPECT_FALSE(result.skipped.has_value());
+  EXPECT_LT(worstLeafGap(output), 1e-3F);
+  EXPECT_FALSE(output.validate().has_value());
+  // The knee bends forward as in the source, never past straight.
+  const std::vector<HingeLimit> limits = measureHingeLimits(robot.clip, robot.mapping);
+  const auto knee = std::find_if(limits.begin(), limits.end(),
+                                 [](const HingeLimit& h) { return h.role == Role::leftLowerLeg; });
+  ASSERT_NE(knee, limits.end());
+  for (int k = 0; k < output.frameCount(); ++k) {
+    const std::vector<Transform> model = modelPose(output, k);
+    const IkChain& c = knee->chain;
+    EXPECT_GE(hingeFlexion(model[c.upper].translation, model[c.lower].translation,
+                           model[c.end].translation,
+                           hingeAxisModel(knee->axis, model[c.lower].rotation)),
+              -1e-3F)
+        << "frame " << k;
+  }
+}
 
 TEST(Constraints, HeelAndToeOrientationFollowTheSourceDuringContacts) {
   const Walker w = makeWalker();

@@ -1,6 +1,7 @@
 // Hinge limits (issue 12): range scaling about a period's mean must not carry a nearly straight
 // knee or elbow past straight; the limit leaves the source's own flexions alone.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -50,8 +51,13 @@ std::vector<std::vector<float>> flexions(const Clip& clip, const std::vector<Hin
 
 TEST(HingeLimits, FindsTheBentHingesAndTheirSourceRange) {
   const auto h = nearlyStraightHinges();
-  const std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
-  // The right knee and the left elbow never bend: no axis to find.
+  std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
+  // Every knee and elbow; the right knee and the left elbow, never bent, with the anatomical
+  // axis (FindsTheAnatomicalAxisOfAHingeTheSourceBarelyBends).
+  ASSERT_EQ(limits.size(), 4U);
+  std::erase_if(limits, [](const HingeLimit& limit) {
+    return limit.role == Role::rightLowerLeg || limit.role == Role::leftLowerArm;
+  });
   ASSERT_EQ(limits.size(), 2U);
   EXPECT_EQ(limits[0].role, Role::leftLowerLeg);
   EXPECT_EQ(limits[1].role, Role::rightLowerArm);
@@ -60,14 +66,71 @@ TEST(HingeLimits, FindsTheBentHingesAndTheirSourceRange) {
   EXPECT_NEAR(glm::degrees(limits[1].source_min_rad), 1.0F, 0.01F);
   EXPECT_NEAR(glm::degrees(limits[1].source_max_rad), 21.0F, 0.01F);
   for (const HingeLimit& limit : limits) {
+    EXPECT_EQ(limit.detached_end, -1);
     EXPECT_FLOAT_EQ(limit.axis.min_flexion_rad, 0.0F); // straight
     EXPECT_NEAR(glm::degrees(limit.axis.max_flexion_rad), 150.0F, 1e-3F);
   }
 }
 
+// The synthetic humanoid's right knee bending only between 0.5 and 4.5 degrees: too little for
+// its own bend to define an axis (the Bandai Namco bye's knees).
+test::SyntheticHumanoid barelyBentRightKnee() {
+  test::SyntheticHumanoid h = syntheticHumanoid();
+  const int shin = h.mapping.joint(Role::rightLowerLeg);
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    const float c = std::cos(2.0F * 3.14159265F * static_cast<float>(k) / 30.0F);
+    h.clip.local(k, shin).rotation = aboutX(2.5F + 2.0F * c);
+  }
+  return h;
+}
+
+TEST(HingeLimits, FindsTheAnatomicalAxisOfAHingeTheSourceBarelyBends) {
+  const auto h = barelyBentRightKnee();
+  const std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
+  const auto knee = std::find_if(limits.begin(), limits.end(), [](const HingeLimit& limit) {
+    return limit.role == Role::rightLowerLeg;
+  });
+  ASSERT_NE(knee, limits.end());
+  // A knee bends the shin back: about -right (+X for this character), in the shin's frame at
+  // the first frame (turned 4.5 degrees about that same axis).
+  EXPECT_NEAR(knee->axis.in_lower.x, 1.0F, 1e-5F);
+  EXPECT_NEAR(glm::degrees(knee->source_min_rad), 0.5F, 0.01F);
+  EXPECT_NEAR(glm::degrees(knee->source_max_rad), 4.5F, 0.01F);
+  // The left elbow, never bent: +right (-X), the forearm bending forward.
+  const auto elbow = std::find_if(limits.begin(), limits.end(), [](const HingeLimit& limit) {
+    return limit.role == Role::leftLowerArm;
+  });
+  ASSERT_NE(elbow, limits.end());
+  EXPECT_NEAR(elbow->axis.in_lower.x, -1.0F, 1e-5F);
+}
+
+TEST(HingeLimits, RangeTwoKeepsABarelyBentKneeFromPassingStraight) {
+  const auto h = barelyBentRightKnee();
+  const std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
+  Clip scaled = h.clip;
+  RangeSettings range;
+  range.scale_C = 2.0; // shins: 0.5..4.5 degrees scaled about their mean to -1.5..6.5
+  applyRange(scaled, h.mapping, h.segmentation, range);
+  limitHinges(scaled, limits);
+  const int thigh = h.mapping.joint(Role::rightUpperLeg);
+  const int shin = h.mapping.joint(Role::rightLowerLeg);
+  const int foot = h.mapping.joint(Role::rightFoot);
+  for (int k = 0; k < scaled.frameCount(); ++k) {
+    // Flexion about the anatomical axis, +X, measured here from the positions alone.
+    const std::vector<Transform> model = modelPose(scaled, k);
+    const float flexion =
+        glm::degrees(hingeFlexion(model[thigh].translation, model[shin].translation,
+                                  model[foot].translation, glm::vec3(1.0F, 0.0F, 0.0F)));
+    EXPECT_GE(flexion, -1e-3F) << "frame " << k;
+  }
+}
+
 TEST(HingeLimits, RangeTwoKeepsANearlyStraightKneeAndElbowWithinFiveDegreesOfStraight) {
   const auto h = nearlyStraightHinges();
-  const std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
+  std::vector<HingeLimit> limits = measureHingeLimits(h.clip, h.mapping);
+  std::erase_if(limits, [](const HingeLimit& limit) { // the two that never swing
+    return limit.role == Role::rightLowerLeg || limit.role == Role::leftLowerArm;
+  });
   Clip scaled = h.clip;
   RangeSettings range;
   range.scale_A = 2.0; // forearms
