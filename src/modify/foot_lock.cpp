@@ -14,6 +14,9 @@ namespace {
 // A planted leg is held to at most this fraction of its length, so the knee never locks
 // perfectly straight (where its bend direction is undefined) and the pelvis takes up the rest.
 constexpr float kReachFraction = 0.999F;
+// Within this fraction of the leg length of its reach a planted leg straightens softly
+// (softenedDistance).
+constexpr float kSoftBand = 0.01F;
 // The pelvis never drops more than this fraction of the leg length for a contact.
 constexpr float kMaxLoweringFraction = 0.25F;
 // Below this a floor violation is rounding, not a foot through the floor.
@@ -32,10 +35,29 @@ float heightOf(const glm::vec3& p, const glm::vec3& up) {
   return glm::dot(p, up);
 }
 
+// The hip-target distance the leg is solved for, for a wanted `distance` and the leg's `reach`:
+// the distance itself up to kSoftBand x `legLength` short of the reach (or up to
+// `source_distance`, the time-warped source's own hip-ankle distance, where that is longer:
+// the leg is never bent more than the source bends it), then approaching the reach
+// exponentially (value and slope continuous), as ozz-animation's soft two-bone IK does: near
+// full extension the knee's flexion changes steeply with the distance, so a pelvis rising
+// towards the reach would snap the knee straight at many times the source's speed; softened,
+// the pelvis takes up the rest gradually.
+float softenedDistance(float distance, float reach, float legLength, float source_distance) {
+  const float start = std::max(reach - kSoftBand * legLength, std::min(source_distance, reach));
+  const float band = reach - start;
+  if (distance <= start || band <= 0.0F) {
+    return std::min(distance, reach);
+  }
+  return start + band * (1.0F - std::exp(-(distance - start) / band));
+}
+
 // How far the hips must drop along `up` so the leg (at kReachFraction of its length, and no
-// straighter than its knee's range allows) reaches the target; 0 when it already does.
+// straighter than its knee's range allows, softened near that reach: softenedDistance, with the
+// time-warped source's hip-ankle distance `source_distance`) reaches the target; 0 when it
+// already does.
 float loweringNeeded(const std::vector<Transform>& model, const LegChain& leg,
-                     const glm::vec3& target, const glm::vec3& up) {
+                     const glm::vec3& target, const glm::vec3& up, float source_distance) {
   const IkChain& chain = leg.chain;
   const glm::vec3 hip = model[chain.upper].translation;
   const glm::vec3 knee = model[chain.lower].translation;
@@ -49,6 +71,7 @@ float loweringNeeded(const std::vector<Transform>& model, const LegChain& leg,
   }
   const glm::vec3 offset = hip - target;
   const float squared = glm::dot(offset, offset);
+  reach = softenedDistance(std::sqrt(squared), reach, legLength, source_distance);
   if (squared <= reach * reach) {
     return 0.0F;
   }
@@ -267,7 +290,10 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
     for (size_t i = 0; i < legs.size(); ++i) {
       if (weight[i] > 0.0F) {
         ancestorsToModel(output.skeleton, local, legs[i].chain.end, model);
-        drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i], targets[i], up));
+        const float sourceDistance = glm::length(warped.model(k, legs[i].chain.end).translation -
+                                                 warped.model(k, legs[i].chain.upper).translation);
+        drop = std::max(drop,
+                        weight[i] * loweringNeeded(model, legs[i], targets[i], up, sourceDistance));
       }
     }
     if (drop > 0.0F && hips >= 0 && hips < joints) {

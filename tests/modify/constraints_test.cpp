@@ -272,6 +272,71 @@ TEST(Constraints, PelvisDropsWhenAPlantedLegCannotReach) {
   EXPECT_GT(maxDrop, 2.0);
 }
 
+// A standing left leg (knee bent 12 degrees, foot planted throughout) whose pelvis a modifier
+// raises steadily by 4 cm: past what the leg can reach, so it straightens and the pelvis is
+// lowered where it cannot. Returns the left knee's flexion, degrees, at every output frame.
+std::vector<float> kneeUnderRisingPelvis() {
+  Walker w;
+  Skeleton& s = w.clip.skeleton;
+  const int hips = s.add("hips", -1, Transform{{0.0F, 0.0F, 0.0F}});
+  const int thigh = s.add("l_thigh", hips, Transform{{0.1F, -0.05F, 0.0F}});
+  const int shin = s.add("l_shin", thigh, Transform{{0.0F, -kThigh, 0.0F}});
+  const int foot = s.add("l_foot", shin, Transform{{0.0F, -kShin, 0.0F}});
+  const float bend = glm::radians(12.0F);
+  const float hipHeight = kAnkleHeight + 0.05F + 2.0F * kThigh * std::cos(0.5F * bend);
+  w.clip.fps = kFps;
+  w.clip.resizeFrames(31);
+  for (int k = 0; k < w.clip.frameCount(); ++k) {
+    w.clip.local(k, hips).translation = {0.0F, hipHeight, 0.0F};
+    w.clip.local(k, thigh).rotation = glm::angleAxis(-0.5F * bend, glm::vec3(1, 0, 0));
+    w.clip.local(k, shin).rotation = glm::angleAxis(bend, glm::vec3(1, 0, 0));
+    w.clip.local(k, foot).rotation = glm::angleAxis(-0.5F * bend, glm::vec3(1, 0, 0));
+  }
+  const auto assign = [&](Role role, int joint) {
+    w.mapping.roles[static_cast<int>(role)] = {joint, MatchSource::user};
+  };
+  assign(Role::hips, hips);
+  assign(Role::leftUpperLeg, thigh);
+  assign(Role::leftLowerLeg, shin);
+  assign(Role::leftFoot, foot);
+  w.segmentation.contacts.push_back({Side::left, 0, w.clip.frameCount() - 1});
+  Clip output = w.clip;
+  for (int k = 0; k < output.frameCount(); ++k) {
+    output.local(k, hips).translation.y += 0.04F * static_cast<float>(k) / 30.0F;
+  }
+  applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation, {});
+  std::vector<float> flexion;
+  for (int k = 0; k < output.frameCount(); ++k) {
+    const std::vector<Transform> model = modelPose(output, k);
+    EXPECT_LT(glm::length(model[foot].translation - modelPose(w.clip, k)[foot].translation), 1e-3F);
+    flexion.push_back(
+        glm::degrees(hingeFlexion(model[thigh].translation, model[shin].translation,
+                                  model[foot].translation, glm::vec3(1.0F, 0.0F, 0.0F))));
+  }
+  return flexion;
+}
+
+TEST(Constraints, ALegPushedPastItsReachStraightensSoftly) {
+  const std::vector<float> flexion = kneeUnderRisingPelvis();
+  // The knee straightens (never past straight, never more bent than the source's 12 degrees) ...
+  EXPECT_LT(flexion.back(), 6.0F);
+  float fastest = 0.0F;
+  float largestChange = 0.0F;
+  for (size_t k = 1; k < flexion.size(); ++k) {
+    EXPECT_GE(flexion[k], 0.0F);
+    EXPECT_LE(flexion[k], 12.0F + 1e-2F);
+    const float rate = flexion[k - 1] - flexion[k];
+    fastest = std::max(fastest, std::abs(rate));
+    if (k >= 2) {
+      largestChange = std::max(largestChange, std::abs(rate - (flexion[k - 2] - flexion[k - 1])));
+    }
+  }
+  // ... and eases onto its reach: no frame stops it abruptly (a hard stop at full reach changes
+  // its speed by all of it in one frame).
+  EXPECT_GT(fastest, 0.3F);
+  EXPECT_LT(largestChange, 0.5F * fastest);
+}
+
 TEST(Constraints, BlendingInAndOutHasNoPops) {
   const Walker w = makeWalker();
   const Clip before = perturb(w.clip);
