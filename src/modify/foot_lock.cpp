@@ -83,7 +83,32 @@ float loweringNeeded(const std::vector<Transform>& model, const LegChain& leg,
   return std::clamp(drop, 0.0F, kMaxLoweringFraction * legLength);
 }
 
-// Moves the hips joint by `drop` metres down `up` in model space.
+// How far the hips must rise along `up` so the leg need not fold its knee past the deepest
+// flexion its hinge allows (LegChain::fold_limit_rad) to reach the target; 0 when it need not
+// (or has no hinge).
+float raisingNeeded(const std::vector<Transform>& model, const LegChain& leg,
+                    const glm::vec3& target, const glm::vec3& up) {
+  if (!leg.knee) {
+    return 0.0F;
+  }
+  const IkChain& chain = leg.chain;
+  const glm::vec3 hip = model[chain.upper].translation;
+  const glm::vec3 knee = model[chain.lower].translation;
+  const glm::vec3 ankle = model[chain.end].translation;
+  const glm::vec3 axis = hingeAxisModel(*leg.knee, model[chain.lower].rotation);
+  const float closest = hingeReach(hip, knee, ankle, axis, leg.fold_limit_rad);
+  const glm::vec3 offset = hip - target;
+  const float height = glm::dot(offset, up);
+  const float horizontalSquared = std::max(0.0F, glm::dot(offset, offset) - height * height);
+  if (glm::dot(offset, offset) >= closest * closest || horizontalSquared >= closest * closest) {
+    return 0.0F;
+  }
+  const float legLength = glm::length(knee - hip) + glm::length(ankle - knee);
+  return std::clamp(std::sqrt(closest * closest - horizontalSquared) - height, 0.0F,
+                    kMaxLoweringFraction * legLength);
+}
+
+// Moves the hips joint by `drop` metres down `up` in model space (up for a negative drop).
 void lowerHips(const Skeleton& skeleton, std::span<Transform> local, int hips, float drop,
                const glm::vec3& up) {
   const int parent = skeleton.parents[hips];
@@ -187,7 +212,8 @@ std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& 
         {mapping.joint(roles.upper), mapping.joint(roles.lower), mapping.joint(roles.foot)},
         mapping.joint(roles.toes),
         std::nullopt,
-        -1};
+        -1,
+        glm::pi<float>()};
     for (const HingeLimit& hinge : limits) {
       if (hinge.role == roles.lower && hinge.chain.upper == leg.chain.upper &&
           hinge.chain.lower == leg.chain.lower &&
@@ -195,8 +221,9 @@ std::vector<LegChain> legChains(const HumanoidMapping& mapping, const Skeleton& 
         leg.chain = hinge.chain;
         leg.detached_foot = hinge.detached_end;
         leg.knee = hinge.axis;
+        leg.fold_limit_rad = hinge.axis.max_flexion_rad;
         // A foot kept out of the floor or on its footprint may fold the knee as far as it
-        // must; only straightening is limited.
+        // must (the pelvis rises first where it can); only straightening is limited.
         leg.knee->max_flexion_rad = glm::pi<float>();
       }
     }
@@ -296,7 +323,15 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
                         weight[i] * loweringNeeded(model, legs[i], targets[i], up, sourceDistance));
       }
     }
-    if (drop > 0.0F && hips >= 0 && hips < joints) {
+    if (drop <= 0.0F) { // no leg too short: no leg folded too deep either
+      for (size_t i = 0; i < legs.size(); ++i) {
+        if (weight[i] > 0.0F) {
+          ancestorsToModel(output.skeleton, local, legs[i].chain.end, model);
+          drop = std::min(drop, -weight[i] * raisingNeeded(model, legs[i], targets[i], up));
+        }
+      }
+    }
+    if (drop != 0.0F && hips >= 0 && hips < joints) {
       lowerHips(output.skeleton, local, hips, drop, up);
     }
 

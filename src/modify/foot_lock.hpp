@@ -8,7 +8,9 @@
 // so a nearly straight leg does not spin about itself. The correction fades in and out over
 // `blend_frames` output frames on each side of a contact (smoothstep weights, so there is no pop).
 // When a planted leg cannot reach, the hips joint is lowered along the vertical (verticalAxis of
-// the character's up) (by at most a quarter of the leg length). Afterwards no foot or toe joint of
+// the character's up), softly near the leg's reach; when it would have to fold its knee past
+// its hinge's range (LegChain::fold_limit_rad), the hips are raised instead (either by at most
+// a quarter of the leg length). Afterwards no foot or toe joint of
 // either leg is below the lowest height it has in the source or the time-warped source (the
 // source's floor level). A leg with a detached foot (LegChain) is held to its foot throughout.
 //
@@ -43,6 +45,10 @@ struct LegChain {
   // time-warped source), as the source's rig did, so scaled legs never come apart from their
   // feet. -1 for an ordinary leg.
   int detached_foot = -1;
+  // The deepest flexion a held leg is brought to by moving the pelvis: the knee's hinge range
+  // (modify/hinge_limits.hpp). A target closer than that fold reaches raises the pelvis (by at
+  // most a quarter of the leg length) instead of folding the knee further.
+  float fold_limit_rad = glm::pi<float>();
 };
 
 // The legs whose upperLeg, lowerLeg and foot roles are mapped and form a chain (directly or

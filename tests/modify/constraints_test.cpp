@@ -249,7 +249,7 @@ TEST(Constraints, JointsAboveTheHipsAreUnchanged) {
       EXPECT_EQ(output.local(k, j).translation, before.local(k, j).translation);
     }
     EXPECT_EQ(output.local(k, hips).rotation, before.local(k, hips).rotation);
-    // The pelvis may only drop: its horizontal position (root motion) is untouched.
+    // Here the pelvis only drops (no knee folds past its hinge): root motion is untouched.
     EXPECT_FLOAT_EQ(output.local(k, hips).translation.x, before.local(k, hips).translation.x);
     EXPECT_FLOAT_EQ(output.local(k, hips).translation.z, before.local(k, hips).translation.z);
     EXPECT_LE(output.local(k, hips).translation.y, before.local(k, hips).translation.y + 1e-6F);
@@ -273,9 +273,9 @@ TEST(Constraints, PelvisDropsWhenAPlantedLegCannotReach) {
 }
 
 // A standing left leg (knee bent 12 degrees, foot planted throughout) whose pelvis a modifier
-// raises steadily by 4 cm: past what the leg can reach, so it straightens and the pelvis is
-// lowered where it cannot. Returns the left knee's flexion, degrees, at every output frame.
-std::vector<float> kneeUnderRisingPelvis() {
+// moves steadily up by `rise` metres (down for a negative rise) over 30 frames. Returns the
+// left knee's flexion, degrees, at every output frame.
+std::vector<float> kneeUnderMovingPelvis(float rise) {
   Walker w;
   Skeleton& s = w.clip.skeleton;
   const int hips = s.add("hips", -1, Transform{{0.0F, 0.0F, 0.0F}});
@@ -302,7 +302,7 @@ std::vector<float> kneeUnderRisingPelvis() {
   w.segmentation.contacts.push_back({Side::left, 0, w.clip.frameCount() - 1});
   Clip output = w.clip;
   for (int k = 0; k < output.frameCount(); ++k) {
-    output.local(k, hips).translation.y += 0.04F * static_cast<float>(k) / 30.0F;
+    output.local(k, hips).translation.y += rise * static_cast<float>(k) / 30.0F;
   }
   applyConstraints(output, w.clip, identityWarp(output), w.mapping, w.segmentation, {});
   std::vector<float> flexion;
@@ -316,8 +316,10 @@ std::vector<float> kneeUnderRisingPelvis() {
   return flexion;
 }
 
+// Raised by 4 cm: past what the leg can reach, so it straightens and the pelvis is lowered
+// where it cannot.
 TEST(Constraints, ALegPushedPastItsReachStraightensSoftly) {
-  const std::vector<float> flexion = kneeUnderRisingPelvis();
+  const std::vector<float> flexion = kneeUnderMovingPelvis(0.04F);
   // The knee straightens (never past straight, never more bent than the source's 12 degrees) ...
   EXPECT_LT(flexion.back(), 6.0F);
   float fastest = 0.0F;
@@ -335,6 +337,16 @@ TEST(Constraints, ALegPushedPastItsReachStraightensSoftly) {
   // its speed by all of it in one frame).
   EXPECT_GT(fastest, 0.3F);
   EXPECT_LT(largestChange, 0.5F * fastest);
+}
+
+// Lowered by 70 cm: the planted leg would have to fold its knee to 159 degrees; the pelvis is
+// raised instead so it folds no further than its hinge allows (150 degrees here).
+TEST(Constraints, APlantedKneeFoldsNoFurtherThanItsHingeAllows) {
+  const std::vector<float> flexion = kneeUnderMovingPelvis(-0.7F);
+  EXPECT_GT(*std::max_element(flexion.begin(), flexion.end()), 140.0F);
+  for (const float f : flexion) {
+    EXPECT_LE(f, 150.0F + 1e-2F);
+  }
 }
 
 TEST(Constraints, BlendingInAndOutHasNoPops) {
@@ -487,7 +499,7 @@ TEST_P(SharedLocomotion, PlantedFeetDriftNoMoreThanInTheSource) {
         applyConstraints(emotional->clip, source, emotional->warp, mapping, segmentation, {});
     const Clip& output = emotional->clip;
     EXPECT_FALSE(output.validate().has_value()) << *output.validate();
-    // Everything but the legs keeps its local transform; the hips joint may only drop.
+    // Everything but the legs keeps its local transform; the hips joint only drops here.
     std::vector<bool> leg(static_cast<size_t>(source.jointCount()), false);
     for (const Role role :
          {Role::leftUpperLeg, Role::leftLowerLeg, Role::leftFoot, Role::leftToes,
