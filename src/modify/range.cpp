@@ -78,8 +78,8 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
   }
   // The solver measures in the tangent space at each period's mean, where frame k of the
   // output is the rotation vector offset(k) + g(k) · deviation(k): a first-order picture of
-  // the exact measure at a tenth of its cost per trial. It serves for the target and the
-  // swing that places the fades as well, so what the factors match is the measure's ratio.
+  // the exact measure at a tenth of its cost per trial. It serves for the target as well, so
+  // what the factors match is the measure's ratio.
   std::vector<glm::quat> means;
   std::vector<std::vector<Deviation>> fromMean(periods.size());
   std::vector<double> swing;
@@ -100,7 +100,11 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
   for (const double s : swing) {
     target.push_back(factor * s);
   }
-  const std::vector<PivotBlend> blend = periodPivotBlend(periods, frameCount, loop, swing);
+  std::vector<double> steps;
+  for (int k = 0; k + 1 < frameCount; ++k) {
+    steps.push_back(angleBetween(input[k], input[k + 1]));
+  }
+  const std::vector<PivotBlend> blend = pathPivotBlend(periods, steps, loop);
   // The pivot does not depend on the factors the solver tries: each frame's deviation from it
   // is taken once (where it is a period's mean, the deviation is known already).
   const auto onMean = [&](int k) {
@@ -169,16 +173,18 @@ void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Pe
   }
   // Scaling a period about its own mean scales its measured amplitude by exactly `factor`.
   std::vector<double> means;
-  std::vector<double> swing;
   std::vector<double> target;
   for (const Period& period : periods) {
     const auto track = std::span<const double>(height).subspan(
         period.start_frame, period.end_frame - period.start_frame + 1);
     means.push_back(pathWeightedMean(track).mean);
-    swing.push_back(scalarAmplitude(track));
-    target.push_back(factor * swing.back());
+    target.push_back(factor * scalarAmplitude(track));
   }
-  const std::vector<PivotBlend> blend = periodPivotBlend(periods, clip.frameCount(), loop, swing);
+  std::vector<double> steps;
+  for (size_t k = 0; k + 1 < height.size(); ++k) {
+    steps.push_back(std::abs(height[k + 1] - height[k]));
+  }
+  const std::vector<PivotBlend> blend = pathPivotBlend(periods, steps, loop);
   std::vector<double> pivot(height.size());
   for (int k = 0; k < clip.frameCount(); ++k) {
     const PivotBlend& b = blend[k];

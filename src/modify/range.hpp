@@ -1,12 +1,13 @@
 #pragma once
 // The range modifier. For every mapped joint, its local rotation's deviation from the pivot
 // (the path-weighted mean local rotation of the frame's period, the mean the range measure
-// uses, emotion/amplitude.hpp; cross-faded near boundaries, modify/period_pivot.hpp) is scaled:
+// uses, emotion/amplitude.hpp, at the period's centre, travelling to the neighbours' means with
+// the joint's own motion: modify/period_pivot.hpp pathPivotBlend) is scaled:
 // the deviation's angle about its own axis, shortest arc, is multiplied by the joint's factor
 // (RangeSettings::scaleFor(role)). 1 keeps the joint as it is, 0 holds the period's mean pose,
 // 2 doubles every swing. The hips' vertical position is scaled the same way about its period
 // mean height (bounce_scale), in model space along +Y (the clip's up).
-// Where the pivot cross-fades, its travel adds to the swing; each period's factor is adjusted
+// Where the pivot travels, its travel adds to the swing; each period's factor is adjusted
 // (modify/period_factor.hpp) so that the period measures what scaling it about its own mean
 // throughout would: the asked factor, as the report measures it.
 // Unmapped joints (fingers, props) and translations other than the hips' are untouched.

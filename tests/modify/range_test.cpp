@@ -136,10 +136,25 @@ TEST(Range, EveryPeriodMeasuresTheAskedFactorNextToVeryDifferentMeans) {
     }
     return rotationAmplitudeDeg(track);
   };
+  // What the report measures, the mean of the periods' amplitudes, is the asked factor, and so is
+  // each of the one-directional periods. The hold keeps part of the pivot's travel between the
+  // means (it meets its neighbours halfway, modify/period_pivot.hpp): less swing than the source,
+  // more than asked, since a hold next to very different means cannot be stiller than that
+  // travel without the jump at its boundaries that PivotTravelsWithTheJoint... below rules out.
+  double before = 0.0;
+  double after = 0.0;
   for (const Period& p : gesture.periods) {
-    EXPECT_NEAR(amplitude(clip, p) / amplitude(h.clip, p), 0.7, 0.7e-2)
-        << "period " << p.start_frame << ".." << p.end_frame;
+    before += amplitude(h.clip, p);
+    after += amplitude(clip, p);
+    const double ratio = amplitude(clip, p) / amplitude(h.clip, p);
+    if (p.category == PeriodCategory::hold) {
+      EXPECT_GT(ratio, 0.7) << "hold";
+      EXPECT_LT(ratio, 0.85) << "hold";
+    } else {
+      EXPECT_NEAR(ratio, 0.7, 0.7e-2) << "period " << p.start_frame << ".." << p.end_frame;
+    }
   }
+  EXPECT_NEAR(after / before, 0.7, 0.7e-2);
   float largestStep = 0.0F;
   for (int k = 1; k <= 60; ++k) {
     largestStep = std::max(largestStep, angleBetween(h.clip.local(k, arm).rotation,
@@ -151,6 +166,46 @@ TEST(Range, EveryPeriodMeasuresTheAskedFactorNextToVeryDifferentMeans) {
               2.0F * largestStep)
         << "frame " << k;
   }
+}
+
+// A raise (frames 0..15), a perfectly still hold and a lowering (45..60), halved: the pivot's
+// travel between the means must go where the arm moves, not into the instant at the boundary
+// where it stops.
+TEST(Range, PivotTravelsWithTheJointNotAtTheBoundary) {
+  auto h = syntheticHumanoid();
+  const int arm = h.mapping.joint(Role::rightUpperArm);
+  for (int k = 0; k <= 60; ++k) {
+    const float raise = glm::smoothstep(0.0F, 15.0F, static_cast<float>(k)) -
+                        glm::smoothstep(45.0F, 60.0F, static_cast<float>(k));
+    h.clip.local(k, arm).rotation = test::aboutX(60.0F * raise);
+  }
+  Segmentation gesture = h.segmentation;
+  gesture.periods = {{0, 15, PeriodCategory::outgoing, 0.0F, 0.0F},
+                     {15, 45, PeriodCategory::hold, 0.0F, 0.0F},
+                     {45, 60, PeriodCategory::incoming, 0.0F, 0.0F}};
+  Clip clip = h.clip;
+  RangeSettings settings;
+  settings.scale_B = 0.5;
+  applyRange(clip, h.mapping, gesture, settings);
+  const auto step = [&](const Clip& c, int k) {
+    return glm::degrees(angleBetween(c.local(k, arm).rotation, c.local(k - 1, arm).rotation));
+  };
+  // The quality check's measure (quality/motion_quality.hpp): the output's largest step against
+  // the source's, after dividing out the output's own overall slow-down (mean over mean).
+  double largest[2] = {0.0, 0.0};
+  double mean[2] = {0.0, 0.0};
+  for (int k = 1; k <= 60; ++k) {
+    int i = 0;
+    for (const Clip* c : {&h.clip, &clip}) {
+      largest[i] = std::max(largest[i], static_cast<double>(step(*c, k)));
+      mean[i++] += step(*c, k) / 60.0;
+    }
+  }
+  const double relativePeak = largest[1] / (largest[0] * mean[1] / mean[0]);
+  // A fade over a tenth of each period: 4.6 (16.7 degrees in one frame). Travelling with the
+  // joint: 2.2, the peak late in the raise; a perfectly still hold is the hardest case (real holds
+  // move, and their progress then takes a share of the travel).
+  EXPECT_LT(relativePeak, 2.5);
 }
 
 TEST(Range, BounceScalesHipsHeightAboutItsPeriodMean) {
@@ -193,7 +248,7 @@ TEST(Range, LoopStaysALoopAndOutputIsValid) {
 
 TEST(PeriodPivot, BlendsSymmetricallyAtBoundaries) {
   const std::vector<Period> periods = {{0, 10}, {10, 20}};
-  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 21, false, {1.0, 1.0});
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 21, false, {1.0, 1.0}, 0.1);
   EXPECT_EQ(blend[5].period_a, 0);
   EXPECT_EQ(blend[5].weight, 0.0F);
   EXPECT_EQ(blend[10].period_a, 0);
@@ -225,7 +280,7 @@ TEST(PeriodPivot, LeansIntoThePeriodThatSwingsMore) {
   const std::vector<Period> periods = {{0, 35}, {35, 80}};
   // Period 0 still: shift s = 1/2, half-width 0.1 · min(35 / 0.5, 45 / 1.5) = 3 frames, centred
   // at 36.5: the fade reaches 1.5 frames into period 0 and 4.5 (its 10%) into period 1.
-  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 81, false, {0.0, 5.0});
+  const std::vector<PivotBlend> blend = periodPivotBlend(periods, 81, false, {0.0, 5.0}, 0.1);
   EXPECT_EQ(blend[33].period_b, 0);
   EXPECT_EQ(blend[34].period_b, 1);
   EXPECT_LT(blend[35].weight, 0.25F);
@@ -233,7 +288,7 @@ TEST(PeriodPivot, LeansIntoThePeriodThatSwingsMore) {
   EXPECT_EQ(blend[40].period_a, 1);
   EXPECT_EQ(blend[40].period_b, 1);
   // Period 1 still: half-width 0.1 · 35 / 1.5, centred at 33.83, 3.5 frames into period 0.
-  const std::vector<PivotBlend> mirrored = periodPivotBlend(periods, 81, false, {5.0, 0.0});
+  const std::vector<PivotBlend> mirrored = periodPivotBlend(periods, 81, false, {5.0, 0.0}, 0.1);
   EXPECT_EQ(mirrored[31].period_b, 0);
   EXPECT_EQ(mirrored[32].period_b, 1);
   EXPECT_GT(mirrored[35].weight, 0.75F);
