@@ -1,13 +1,12 @@
 #pragma once
 // The per-period factors the range modifier scales by, so that each period measures what was
-// asked although the pivot cross-fades near boundaries (modify/period_pivot.hpp).
+// asked although the pivot travels between the periods' means (modify/period_pivot.hpp).
 //
 // Why: the output is pivot(k) + g(k) · (input(k) - pivot(k)), so where the pivot slides
-// towards a neighbour's mean it adds (1 - g) times its own travel to the motion. Periods meet
-// at the motion's extremes, where the input is nearly still, and the measure (emotion/
-// amplitude.hpp) counts that travel as swing. When neighbouring means differ by more than a
-// period's own swing (one-directional gesture periods, short periods) it is a large part of
-// the period's amplitude. Solving each period's g for the measured amplitude takes it out.
+// towards a neighbour's mean it adds (1 - g) times its own travel to the motion, and the
+// measure (emotion/amplitude.hpp) counts that travel as swing. When neighbouring means differ by
+// more than a period's own swing (one-directional gesture periods, short periods) it is a large
+// part of the period's amplitude. Solving each period's g for the measured amplitude takes it out.
 //
 // Frame k's factor blends the factors of its pivot's periods with the pivot's own weight, so
 // the output stays as continuous as the pivot.
