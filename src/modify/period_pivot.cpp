@@ -54,9 +54,9 @@ std::vector<double> progress(std::span<const double> steps) {
 
 // The blend from period a's mean into b's at progress `at`, between a's centre `from` and b's
 // `to`, their boundary at `boundary`: a smoothstep of the share of the way, bent by a power so
-// that it passes 1/2 at the boundary. Each period then meets its neighbours halfway between the
-// means, as scaling each about its own mean would on average, and keeps the middle of its range
-// (the posture measure) where its sides travel alike.
+// that it passes 1/2 at the boundary (as near as the bend's bound allows). Each period then meets
+// its neighbours halfway between the means, as scaling each about its own mean would on average,
+// and keeps the middle of its range (the posture measure) where its sides travel alike.
 PivotBlend centreToCentre(int a, int b, double at, double from, double boundary, double to) {
   const double span = to - from;
   if (span <= 0.0) {

@@ -49,8 +49,10 @@ inline constexpr double kPivotTimeShare = 0.25;
 // One entry per frame (steps.size() + 1 frames). `periods` tile the frames; steps[k] >= 0 is the
 // distance the track covers from frame k to k + 1, in any one unit. The pivot is period p's mean
 // at p's centre (half its progress) and blends into p + 1's mean up to p + 1's centre: the weight
-// is a smoothstep of the share of the progress between the centres, bent so that it is 1/2 at
-// the boundary (the pivot's velocity is continuous, zero at the centres). Before the first centre
+// is a smoothstep of the share of the progress between the centres, bent by a power (within
+// [1/2, 2]) so that it is 1/2 at the boundary, or as near as that bound allows when one side
+// holds most of the progress (a still period next to a swing: 0.84 at a share of 0.87); the
+// pivot's velocity is continuous and zero at the centres. Before the first centre
 // and after the last the pivot is the first and last period's mean, or for a loop the blend of
 // the last into the first across the seam.
 [[nodiscard]] std::vector<PivotBlend> pathPivotBlend(const std::vector<Period>& periods,

@@ -258,6 +258,54 @@ TEST(PeriodPivot, BlendsSymmetricallyAtBoundaries) {
   EXPECT_EQ(blend[15].period_b, 1);
 }
 
+// The range pivot's progress is the track's path plus a quarter of its mean step per frame.
+// Period 0 moves 1 per frame over frames 0..10, period 1 half as fast over 10..30: their centres
+// lie at half their progress (frames 5 and 20), and the weight is 1/2 at the boundary.
+TEST(PeriodPivot, PathPivotFollowsTheTracksProgressAndIsHalfwayAtTheBoundary) {
+  const std::vector<Period> periods = {{0, 10}, {10, 30}};
+  std::vector<double> steps(30, 0.5);
+  for (int k = 0; k < 10; ++k) {
+    steps[k] = 1.0;
+  }
+  const std::vector<PivotBlend> blend = pathPivotBlend(periods, steps, false);
+  ASSERT_EQ(blend.size(), 31U);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(blend[k].period_a, 0) << "frame " << k;
+    EXPECT_EQ(blend[k].weight, 0.0F) << "frame " << k;
+  }
+  EXPECT_LT(blend[5].weight, 1e-6F); // the centre, up to rounding of the progress sums
+  EXPECT_EQ(blend[10].period_a, 0);
+  EXPECT_EQ(blend[10].period_b, 1);
+  EXPECT_NEAR(blend[10].weight, 0.5F, 1e-6F);
+  for (int k = 5; k < 19; ++k) {
+    EXPECT_GT(blend[k + 1].weight, blend[k].weight) << "frame " << k;
+  }
+  for (int k = 21; k <= 30; ++k) {
+    EXPECT_EQ(blend[k].period_a, 1) << "frame " << k;
+    EXPECT_EQ(blend[k].weight, 0.0F) << "frame " << k;
+  }
+}
+
+// A still period 1: nearly all the progress between the centres lies in period 0 (share 0.87
+// at the boundary), so the bend reaches its bound 2 and the weight at the boundary is
+// smoothstep(0.87^2) = 0.84; the still period's frames take the rest, creeping evenly in time.
+TEST(PeriodPivot, PathPivotBendIsBoundedNextToAStillPeriod) {
+  const std::vector<Period> periods = {{0, 10}, {10, 30}};
+  std::vector<double> steps(30, 0.0);
+  for (int k = 0; k < 10; ++k) {
+    steps[k] = 1.0;
+  }
+  const std::vector<PivotBlend> blend = pathPivotBlend(periods, steps, false);
+  const double time = 0.25 * 10.0 / 30.0;
+  const double share = (5.0 + 5.0 * time) / (5.0 + 15.0 * time);
+  const double bent = share * share;
+  EXPECT_NEAR(blend[10].weight, bent * bent * (3.0 - 2.0 * bent), 1e-5);
+  for (int k = 10; k < 19; ++k) {
+    EXPECT_GT(blend[k + 1].weight, blend[k].weight) << "frame " << k;
+    EXPECT_LT(blend[k + 1].weight - blend[k].weight, 0.05F) << "frame " << k;
+  }
+}
+
 TEST(Range, OnlyScaledJointsChangeAndLargeSwingsStayContinuous) {
   const auto h = syntheticHumanoid(85.0F); // doubled to 170 degrees about the mean
   Clip clip = h.clip;
