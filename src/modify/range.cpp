@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "emotion/amplitude.hpp"
+#include "modify/bounce.hpp"
 #include "modify/period_factor.hpp"
 #include "modify/period_pivot.hpp"
 
@@ -142,67 +143,6 @@ void scaleJoint(Clip& clip, int joint, const std::vector<Period>& periods, bool 
   }
 }
 
-// The hips' parent chain in model space at one frame (identity for a root).
-Transform parentModel(const Clip& clip, int frame, int joint) {
-  Transform model;
-  for (int j = clip.skeleton.parents[joint]; j >= 0; j = clip.skeleton.parents[j]) {
-    model = clip.local(frame, j) * model;
-  }
-  return model;
-}
-
-void scaleBounce(Clip& clip, int hips, const glm::vec3& up, const std::vector<Period>& periods,
-                 bool loop, double factor) {
-  std::vector<Transform> parents(static_cast<size_t>(clip.frameCount()));
-  std::vector<double> height(static_cast<size_t>(clip.frameCount()));
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    parents[k] = parentModel(clip, k, hips);
-    height[k] = glm::dot(parents[k].apply(clip.local(k, hips).translation), up);
-  }
-  // A loop (Segmentation::loops) is scaled closed (as in scaleJoint): the change is computed on
-  // heights whose end meets their start and added to the real ones, so the seam stays the source's.
-  if (loop && clip.frameCount() > 1) {
-    const double seam = height.front() - height.back();
-    for (int k = 0; k < clip.frameCount(); ++k) {
-      height[k] += seam * k / (clip.frameCount() - 1);
-    }
-  }
-  // Scaling a period about its own mean scales its measured amplitude by exactly `factor`.
-  std::vector<double> means;
-  std::vector<double> swing;
-  std::vector<double> target;
-  for (const Period& period : periods) {
-    const auto track = std::span<const double>(height).subspan(
-        period.start_frame, period.end_frame - period.start_frame + 1);
-    means.push_back(pathWeightedMean(track).mean);
-    swing.push_back(scalarAmplitude(track));
-    target.push_back(factor * swing.back());
-  }
-  const std::vector<PivotBlend> blend = periodPivotBlend(periods, clip.frameCount(), loop, swing);
-  std::vector<double> pivot(height.size());
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    const PivotBlend& b = blend[k];
-    pivot[k] = means[b.period_a] + b.weight * (means[b.period_b] - means[b.period_a]);
-  }
-  std::vector<double> scaled;
-  const std::vector<double> g =
-      solvePeriodFactors(blend, static_cast<int>(periods.size()), factor, target,
-                         [&](int p, const std::vector<double>& perFrame) {
-                           scaled.clear();
-                           for (int k = periods[p].start_frame; k <= periods[p].end_frame; ++k) {
-                             scaled.push_back(pivot[k] + perFrame[k] * (height[k] - pivot[k]));
-                           }
-                           return scalarAmplitude(scaled);
-                         });
-  const std::vector<double> perFrame = frameFactors(blend, g);
-  for (int k = 0; k < clip.frameCount(); ++k) {
-    const auto change = static_cast<float>((perFrame[k] - 1.0) * (height[k] - pivot[k]));
-    // The model-space shift along up, expressed in the parent's space.
-    const glm::vec3 local = glm::inverse(parents[k].rotation) * (change * up) / parents[k].scale;
-    clip.local(k, hips).translation += local;
-  }
-}
-
 } // namespace
 
 glm::quat scaleRotationAbout(const glm::quat& q, const glm::quat& pivot, double factor) {
@@ -225,13 +165,7 @@ void applyRange(Clip& clip, const HumanoidMapping& mapping, const Segmentation& 
       scaled.push_back(joint);
     }
   }
-  const int hips = mapping.joint(Role::hips);
-  if (hips >= 0 && hips < clip.jointCount() && settings.bounce_scale != 1.0) {
-    // Height is along the clip's +Y (the Clip convention), not the character's up, which leans
-    // with the body and would mix forward travel into the bounce.
-    scaleBounce(clip, hips, glm::vec3(0.0F, 1.0F, 0.0F), segmentation.periods, loop,
-                settings.bounce_scale);
-  }
+  scaleBounce(clip, mapping, segmentation, settings.bounce_scale);
   // Only the scaled joints' rotations changed; the others' tracks are continuous already.
   clip.makeHemisphereContinuous(scaled);
 }

@@ -4,8 +4,8 @@
 // uses, emotion/amplitude.hpp; cross-faded near boundaries, modify/period_pivot.hpp) is scaled:
 // the deviation's angle about its own axis, shortest arc, is multiplied by the joint's factor
 // (RangeSettings::scaleFor(role)). 1 keeps the joint as it is, 0 holds the period's mean pose,
-// 2 doubles every swing. The hips' vertical position is scaled the same way about its period
-// mean height (bounce_scale), in model space along +Y (the clip's up).
+// 2 doubles every swing. The hips' height is scaled the same way about its period mean
+// (bounce_scale), as far as the planted legs can reach (modify/bounce.hpp).
 // Where the pivot cross-fades, its travel adds to the swing; each period's factor is adjusted
 // (modify/period_factor.hpp) so that the period measures what scaling it about its own mean
 // throughout would: the asked factor, as the report measures it.
