@@ -36,6 +36,26 @@ std::vector<double> effectorSpeed(const Clip& clip, const HumanoidMapping& mappi
   return {speed.begin() + pad, speed.begin() + pad + frames};
 }
 
+// Keeps the log-rate's steps between neighbouring frames within what kMaxRateChange allows
+// (warp_pace.hpp): the rate r = exp(log_rate) / fps (source seconds per output second) changes
+// by dr/dt = exp(2 log_rate) / fps x (its log step per source frame) per output second. Only
+// lowers values (the lower envelope of slopes), so a step is taken by slowing down before the
+// faster side rather than by rushing the slower one: where the effector turns round at a period
+// boundary, the body is not hurried for longer. One pass each way: afterwards every frame lies
+// within the allowed rise of both neighbours.
+void limitLogRateSteps(std::vector<double>& log_rate, double fps) {
+  const auto rise = [&](double from) {
+    const double step = kMaxRateChange * fps / std::exp(2.0 * from);
+    return step * std::exp(-2.0 * step); // the allowed rise ends where the rate is higher
+  };
+  for (size_t k = 1; k < log_rate.size(); ++k) {
+    log_rate[k] = std::min(log_rate[k], log_rate[k - 1] + rise(log_rate[k - 1]));
+  }
+  for (size_t k = log_rate.size() - 1; k-- > 0;) {
+    log_rate[k] = std::min(log_rate[k], log_rate[k + 1] + rise(log_rate[k + 1]));
+  }
+}
+
 double blended(const PivotBlend& b, const std::vector<double>& perPeriod) {
   return perPeriod[b.period_a] +
          static_cast<double>(b.weight) * (perPeriod[b.period_b] - perPeriod[b.period_a]);
@@ -102,10 +122,15 @@ std::vector<double> warpPace(const Clip& clip, const HumanoidMapping& mapping,
   std::vector<double> offset(periods.size(), 0.0);
   const double limit = std::log(kRateLimit);
   std::vector<double> pace(static_cast<size_t>(frames));
+  std::vector<double> logRate(static_cast<size_t>(frames));
   const auto update = [&] {
     for (int k = 0; k < frames; ++k) {
       const double departure = limit * std::tanh((blended(blend[k], offset) + shaping[k]) / limit);
-      pace[k] = std::exp(-(blended(blend[k], meanLogRate) + departure));
+      logRate[k] = blended(blend[k], meanLogRate) + departure;
+    }
+    limitLogRateSteps(logRate, clip.fps);
+    for (int k = 0; k < frames; ++k) {
+      pace[k] = std::exp(-logRate[k]);
     }
   };
   // A period's duration falls with its own offset over the middle half of it, which dominates;

@@ -17,11 +17,19 @@
 //   evens its speed out; angry (> 0) lingers where it is slow and rushes the peaks;
 // - o(k), one offset per period (cross-faded like m), solved so that every period lasts exactly
 //   its asked duration although the shaping and the fades move time around.
-// Limits: every frame's rate lies strictly within a factor kRateLimit of m(k): the warp never
-// runs the whole body more than 1.3x faster or slower than its period asks, however still the
-// effector stands. Between periods m changes by at most 1.5 · |ln m_p - ln m_q| / (fade width in
-// frames) in log per source frame (the smoothstep's steepest slope).
-//
+// Limits:
+// - no frame's rate is above kRateLimit times m(k), and none below m(k) / kRateLimit except
+//   where the step limit below slows it down: the warp never runs the whole body more than 1.3x
+//   faster than its period asks, however still the effector stands;
+// - the rate r (source seconds per output second) changes by at most kMaxRateChange per output
+//   second (0.18 per output frame at 30 fps): after the fades and the shaping, which in short
+//   periods (a run's 0.2 s steps) would turn faster, the log-rate is lowered where it rises too
+//   steeply from a neighbouring frame (the lower envelope of the allowed slopes), so a step is
+//   taken by slowing down beforehand, not by rushing on. Between periods m itself changes by at
+//   most 1.5 · |ln m_p - ln m_q| / (fade width in frames) in log per source frame (the
+//   smoothstep's steepest slope). A period too short to reach its asked duration within the
+//   limit keeps the duration closest to it.
+
 // Loops (Segmentation::loops): the last and first periods are neighbours (a fade spans the seam)
 // and the effector's speed is taken across the seam, so the rate is the same at both ends.
 
@@ -36,10 +44,12 @@ namespace emotionize {
 
 inline constexpr double kRateLimit = 1.3;
 inline constexpr double kRateFadeShare = 0.25;
+inline constexpr double kMaxRateChange = 5.4; // per output second
 
 // Output seconds per source frame at every source frame of `clip` (frameCount() entries, all
 // > 0 and finite); `segmentation` tiles the clip, which has at least two frames. The trapezoid
-// sum over a period's frames is its asked duration (to 1e-12 relative).
+// sum over a period's frames is its asked duration (to 1e-12 relative) wherever the step limit
+// leaves it reachable.
 [[nodiscard]] std::vector<double> warpPace(const Clip& clip, const HumanoidMapping& mapping,
                                            const Segmentation& segmentation,
                                            const SpeedSettings& settings);

@@ -6,6 +6,7 @@
 #include "core/pose.hpp"
 #include "modify/speed.hpp"
 #include "modify/synthetic_humanoid.hpp"
+#include "modify/warp_pace.hpp"
 #include "segment/effector_signals.hpp"
 
 namespace emotionize {
@@ -100,8 +101,10 @@ TEST(Speed, SustainedEvensTheVelocityAndSuddenSharpensIt) {
   EXPECT_EQ(even.outputFrameCount(), h.clip.frameCount());
   EXPECT_NEAR(outputFrameOf(even, 15), 15.0, 1e-6);
   // The shaping is bounded (modify/warp_pace.hpp): on this swing, whose speed falls to zero
-  // at every boundary, it takes out a third of the variation or adds two fifths.
-  EXPECT_LT(speedVariation(resampleClip(h.clip, even), h.mapping), 0.7 * captured);
+  // at every boundary, it takes out over a quarter of the variation (the rate's step limit
+  // shaves the rush where the hand stops: 28% where it took out 31% without it) or adds two
+  // fifths.
+  EXPECT_LT(speedVariation(resampleClip(h.clip, even), h.mapping), 0.75 * captured);
   EXPECT_GT(speedVariation(resampleClip(h.clip, sharp), h.mapping), 1.3 * captured);
 }
 
@@ -146,6 +149,34 @@ TEST(Speed, RateIsContinuousAcrossAPeriodStep) {
   EXPECT_NEAR(outputFrameOf(warp, 15), 30.0, 1e-6);
   EXPECT_NEAR(outputFrameOf(warp, 30), 45.0, 1e-6);
   EXPECT_NEAR(outputFrameOf(warp, 45), 75.0, 1e-6);
+}
+
+TEST(Speed, RateChangesBoundedlyAroundAShortPeriod) {
+  // A 3-frame outgoing period (a run's quick push-off) at half the rate of its 27-frame
+  // neighbours, shaped as sad: the fades there are a frame wide, and the rate used to change by
+  // 0.3 source frames per output frame in one frame.
+  auto h = syntheticHumanoid();
+  h.segmentation.periods = {{0, 3, PeriodCategory::outgoing, 0.0F, 0.0F},
+                            {3, 30, PeriodCategory::incoming, 0.0F, 0.0F},
+                            {30, 33, PeriodCategory::outgoing, 0.0F, 0.0F},
+                            {33, 60, PeriodCategory::incoming, 0.0F, 0.0F}};
+  SpeedSettings settings;
+  settings.outgoing_factor = 0.5;
+  settings.acceleration_sharpness = -1.0;
+  const TimeWarp warp = buildTimeWarp(h.clip, h.mapping, h.segmentation, settings, h.clip.fps);
+  expectMonotone(warp, h.clip.frameCount());
+  // Source frames per output frame at equal fps are source seconds per output second.
+  const std::vector<double> r = rates(warp);
+  double worst = 0.0;
+  for (size_t i = 1; i < r.size(); ++i) {
+    worst = std::max(worst, std::abs(r[i] - r[i - 1]));
+  }
+  EXPECT_LE(worst, 1.05 * kMaxRateChange / h.clip.fps);
+  // The long periods keep their 27 frames; the short ones (asked: 6 output frames each) are
+  // slowed down only as far as the limit lets them, so the clip is up to 5% short of 66.
+  EXPECT_NEAR(outputFrameOf(warp, 30) - outputFrameOf(warp, 3), 27.0, 1.0);
+  EXPECT_NEAR(outputFrameOf(warp, 60) - outputFrameOf(warp, 33), 27.0, 1.0);
+  EXPECT_GE(warp.outputFrameCount() - 1, 0.95 * 66.0);
 }
 
 TEST(Speed, SustainedShapingDoesNotFastForwardANearStop) {
