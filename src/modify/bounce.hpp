@@ -28,7 +28,7 @@ namespace emotionize {
 
 inline constexpr double kMaxLegReach = 0.98;              // of the leg's length (thigh + shin)
 inline constexpr double kMaxExtraKneeFold = 0.0872664626; // radians (5 degrees)
-inline constexpr double kReachEaseSeconds = 0.1;
+inline constexpr double kReachEaseSeconds = 0.25;
 
 // `segmentation` tiles `clip`'s frames; factor >= 0 (1 changes nothing). Without mapped hips
 // nothing changes; legs without mapped thigh, shin and foot bound nothing.

@@ -46,7 +46,9 @@ std::vector<double> effectorSpeed(const Clip& clip, const HumanoidMapping& mappi
 void limitLogRateSteps(std::vector<double>& log_rate, double fps) {
   const auto rise = [&](double from) {
     const double step = kMaxRateChange * fps / std::exp(2.0 * from);
-    return step * std::exp(-2.0 * step); // the allowed rise ends where the rate is higher
+    // The rise u ends where the rate is higher: u e^(2u) <= step holds for u = step / (1 + 2 step)
+    // (as 2u <= ln(1 + 2 step)), which grows with step.
+    return step / (1.0 + 2.0 * step);
   };
   for (size_t k = 1; k < log_rate.size(); ++k) {
     log_rate[k] = std::min(log_rate[k], log_rate[k - 1] + rise(log_rate[k - 1]));
