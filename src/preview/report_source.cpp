@@ -9,6 +9,7 @@
 
 #include "io/gltf_reader.hpp"
 #include "io/gltf_writer.hpp"
+#include "modify/dense_clip.hpp"
 #include "modify/speed.hpp"
 #include "preview/measured_change.hpp"
 
@@ -310,8 +311,8 @@ Result<PreviewInput> previewFromReport(const fs::path& reportPath,
   }
   const ordered_json& animation = (**animations)[index];
   const std::string pointer = "/animations/" + std::to_string(index);
-  const Clip* clip = clipNamed(*input, animation.value("name", ""));
-  if (clip == nullptr) {
+  const Clip* named = clipNamed(*input, animation.value("name", ""));
+  if (named == nullptr) {
     return Error{inputPath->string(), "no animation '" + animation.value("name", "") +
                                           "' (the report's " + pointer + ")"};
   }
@@ -320,15 +321,18 @@ Result<PreviewInput> previewFromReport(const fs::path& reportPath,
   preview.input_name = inputPath->filename().string();
   PreviewRow source;
   source.name = kSourceRowName;
-  source.clip = *clip;
-  Result<HumanoidMapping> mapping = mappingFor(*report, clip->skeleton, reportPath, *inputPath);
+  // As the conversion did before anything else, a clip keyed sparser than kMinClipFps is
+  // resampled (modify/dense_clip.hpp): the report's frames count at the dense rate.
+  source.clip = densified(*named).value_or(*named);
+  Result<HumanoidMapping> mapping =
+      mappingFor(*report, source.clip.skeleton, reportPath, *inputPath);
   if (!mapping) {
     return mapping.error();
   }
   source.mapping = std::move(mapping.value());
-  source.warp = identityWarp(*clip);
+  source.warp = identityWarp(source.clip);
   Result<Segmentation> segmentation =
-      segmentationFor(animation, pointer, clip->skeleton, reportPath);
+      segmentationFor(animation, pointer, source.clip.skeleton, reportPath);
   if (!segmentation) {
     return segmentation.error();
   }
@@ -336,7 +340,7 @@ Result<PreviewInput> previewFromReport(const fs::path& reportPath,
   const GltfContainer container =
       input->format == MotionFormat::gltf ? GltfContainer::gltf : GltfContainer::glb;
   Result<std::vector<unsigned char>> gltf =
-      encodeGltf({*clip}, input->gltf.get(), {container, true, {}, {}});
+      encodeGltf({source.clip}, input->gltf.get(), {container, true, {}, {}});
   if (!gltf) {
     return gltf.error();
   }

@@ -7,8 +7,9 @@
 // foot_contacts (frames); per emotion (in the report's order) output, fps.after,
 // periods[].output_start_s / output_end_s and measured. The input is read again (from
 // input.path as given, else relative to the report's folder, or from `input` when set) for the
-// source row; each variant is read back from its output (beside the report) with the glTF
-// reader, and its joints found by name.
+// source row, resampled as the conversion resamples a clip keyed sparser than 30 fps
+// (modify/dense_clip.hpp), so the report's frames index it; each variant is read back from its
+// output (beside the report) with the glTF reader, and its joints found by name.
 //
 // The report keeps each variant's time warp only at period boundaries, so the warp is rebuilt
 // piecewise linear between them: exact at every boundary, and within a period the matched

@@ -59,10 +59,14 @@ protected:
     }
   }
 
-  // `emotionize preview` writes the picture again from the report alone.
+  // `emotionize preview` writes the picture again from the report alone: the input's row and
+  // band are the conversion's but for a few anti-aliased pixels (at most 100 in a cell of about
+  // 175 x 220: the one scale of all rows comes from the variants too, read back from files).
   void redrawAndCheck(const std::string& stem, const std::string& extra = "") {
     const fs::path png = scratch_ / (stem + ".preview.png");
     const fs::path html = scratch_ / (stem + ".preview.html");
+    const PngImage converted(png);
+    ASSERT_TRUE(converted.ok()) << png;
     fs::remove(png);
     fs::remove(html);
     const CliResult result =
@@ -70,6 +74,14 @@ protected:
     ASSERT_EQ(result.exit_code, 0) << result.err;
     ASSERT_TRUE(fs::exists(html));
     checkPicture(png, 20);
+    const PngImage redrawn(png);
+    ASSERT_TRUE(redrawn.ok()) << png;
+    const FilmstripLayout layout = filmstripLayout(5);
+    for (int c = 0; c < kMatchedMoments; ++c) {
+      EXPECT_LE(redrawn.differingPixels(layout.cell(0, c), converted), 100)
+          << "input, column " << c;
+    }
+    EXPECT_LE(redrawn.differingPixels(layout.band(0), converted), 100) << "input's band";
   }
 };
 
@@ -86,14 +98,15 @@ TEST_F(PreviewCli, SampleWave) {
 TEST_F(PreviewCli, SharedBandaiWalk) {
   EMOTIONIZE_REQUIRE_SHARED("bandai-namco/calibration/dataset-1_walk_normal_001.bvh");
   convertAndCheck(sharedData("bandai-namco/calibration/dataset-1_walk_normal_001.bvh"));
+  redrawAndCheck("dataset-1_walk_normal_001");
 }
 
 TEST_F(PreviewCli, SharedRobotExpressiveChosenClip) {
   EMOTIONIZE_REQUIRE_SHARED("gltf/RobotExpressive/RobotExpressive.glb");
-  // Not re-drawn: RobotExpressive is keyed sparser than 30 fps, which the conversion resamples
-  // (pipeline/dense_clip.hpp) and `emotionize preview` does not yet, so its input row differs
-  // from the neutral row (an open defect, left to issue 17).
+  // Keyed sparser than 30 fps: the conversion and the re-draw both resample it
+  // (modify/dense_clip.hpp), so the re-draw's input row is the conversion's.
   convertAndCheck(sharedData("gltf/RobotExpressive/RobotExpressive.glb"), "--preview-clip Walking");
+  redrawAndCheck("RobotExpressive", "--preview-clip Walking");
 }
 
 TEST_F(PreviewCli, UnknownClipFailsTheInputAndNamesTheAnimations) {

@@ -1,7 +1,7 @@
 #pragma once
 // A decoded PNG for tests of the preview picture: read back with Cairo (the library that drew
 // it), with the pixel questions the tests ask: is anything drawn in a rectangle, and do two
-// rectangles of the same size hold the same pixels.
+// rectangles of the same size (in one image or in two) hold the same pixels.
 
 #include <cairo.h>
 
@@ -56,6 +56,17 @@ public:
     for (int y = 0; y < a.height; ++y) {
       for (int x = 0; x < a.width; ++x) {
         count += pixel(a.x + x, a.y + y) != pixel(b.x + x, b.y + y) ? 1 : 0;
+      }
+    }
+    return count;
+  }
+
+  // Pixels in `r` that differ between this image and `other` (of the same size).
+  [[nodiscard]] int differingPixels(const PixelRect& r, const PngImage& other) const {
+    int count = 0;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      for (int x = r.x; x < r.x + r.width; ++x) {
+        count += pixel(x, y) != other.pixel(x, y) ? 1 : 0;
       }
     }
     return count;

@@ -1,4 +1,4 @@
-#include "pipeline/dense_clip.hpp"
+#include "modify/dense_clip.hpp"
 
 #include <cmath>
 

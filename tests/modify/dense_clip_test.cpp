@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "modify/dense_clip.hpp"
 #include "modify/speed.hpp"
 #include "modify/synthetic_humanoid.hpp"
-#include "pipeline/dense_clip.hpp"
 
 namespace emotionize {
 namespace {
