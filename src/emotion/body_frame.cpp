@@ -1,5 +1,7 @@
 #include "emotion/body_frame.hpp"
 
+#include "mapping/vertical_axis.hpp"
+
 namespace emotionize {
 
 glm::quat modelRotation(const Clip& clip, int frame, int joint) {
@@ -19,9 +21,23 @@ glm::quat twistAbout(const glm::quat& q, const glm::vec3& axis) {
   return length < 1e-6F ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : twist / length;
 }
 
+namespace {
+
+// The mapping's frame stood upright: the axes at frame 0.
+FrameAxes uprightAxes(const CharacterFrame& frame) {
+  const glm::vec3 up = verticalAxis(frame.up);
+  const glm::vec3 level = frame.forward - glm::dot(frame.forward, up) * up;
+  if (glm::length(level) < 1e-6F) {
+    return {frame.right, frame.up, frame.forward}; // no facing to level: the frame as measured
+  }
+  const glm::vec3 forward = glm::normalize(level);
+  return {glm::cross(forward, up), up, forward};
+}
+
+} // namespace
+
 std::vector<FrameAxes> characterAxesOverTime(const Clip& clip, const HumanoidMapping& mapping) {
-  const CharacterFrame& frame = mapping.frame;
-  const FrameAxes start{frame.right, frame.up, frame.forward};
+  const FrameAxes start = uprightAxes(mapping.frame);
   std::vector<FrameAxes> axes(static_cast<size_t>(clip.frameCount()), start);
   const int hips = mapping.joint(Role::hips);
   if (hips < 0 || hips >= clip.jointCount() || clip.frameCount() == 0) {
@@ -29,8 +45,8 @@ std::vector<FrameAxes> characterAxesOverTime(const Clip& clip, const HumanoidMap
   }
   const glm::quat first = modelRotation(clip, 0, hips);
   for (int k = 0; k < clip.frameCount(); ++k) {
-    const glm::quat turn = twistAbout(modelRotation(clip, k, hips) * glm::inverse(first), frame.up);
-    axes[k] = {turn * frame.right, frame.up, turn * frame.forward};
+    const glm::quat turn = twistAbout(modelRotation(clip, k, hips) * glm::inverse(first), start.up);
+    axes[k] = {turn * start.right, start.up, turn * start.forward};
   }
   return axes;
 }

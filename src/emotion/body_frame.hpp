@@ -1,11 +1,14 @@
 #pragma once
-// The character frame over time. HumanoidMapping::frame gives the character's axes (model
-// space) at the start of the clip; when the character turns, "forward" and "right" turn with
-// it. Posture offsets and posture measurements use these per-frame axes so a bent head stays
-// bent forward on a curved walk.
+// The character frame over time, upright: up is the vertical (mapping/vertical_axis.hpp, the
+// world axis nearest the character's up), forward HumanoidMapping::frame's forward levelled
+// (made perpendicular to the vertical), right = cross(forward, up). When the character turns,
+// "forward" and "right" turn with it. Posture offsets and posture measurements use these
+// per-frame axes so a bent head stays bent forward on a curved walk, and they read no lean of
+// the pose the mapping measured its frame in (a rest pose, or a first frame in mid-stride):
+// the same motion from two rigs whose rest poses differ gets the same axes.
 //
-// Heading: the twist about `up` of the hips' model rotation relative to frame 0. Without a
-// mapped hips joint the axes stay fixed.
+// Heading: the twist about the vertical of the hips' model rotation relative to frame 0.
+// Without a mapped hips joint the axes stay fixed.
 
 #include <vector>
 

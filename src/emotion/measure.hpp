@@ -14,8 +14,8 @@
 //   covers, not by time, so a time warp does not change them;
 // - posture: the pitch (positive forward) and roll (positive to the character's right) of the
 //   head's direction and of the upper spine's direction (top spine joint to neck) in the
-//   character frame turned with the hips (emotion/body_frame.hpp), degrees: per period the
-//   middle of the range the angle covers, averaged over periods.
+//   upright character frame turned with the hips (emotion/body_frame.hpp), degrees: per
+//   period the middle of the range the angle covers, averaged over periods.
 
 #include <array>
 

@@ -3,7 +3,8 @@
 // the character frame) turned into each joint's local rotation, whatever the rig's joint axes.
 //
 // At every frame the offset of a group becomes a model-space rotation M about the character's
-// axes (emotion/body_frame.hpp, turned with the hips) and is applied at the group's joints:
+// upright axes (emotion/body_frame.hpp: the vertical, the levelled facing, turned with the
+// hips) and is applied at the group's joints:
 // new model orientation = M · (new parent orientation · local). A group spread over n mapped
 // joints (the spine over spine, chest, upperChest) applies M^(1/n) at each, so the top of the
 // chain turns by M whatever the joint count. With compensate_children, each joint directly

@@ -39,5 +39,28 @@ TEST(Measure, KnownAmplitudesAnglesAndDuration) {
   EXPECT_GT(m.effector_speed_mps, 0.1);
 }
 
+// The mapper measures the frame in a rest pose or a first frame, which may lean (a mid-stride
+// rest pose, as Blender writes a bare skeleton): the angles are still against the vertical and
+// the levelled facing, so the same motion measures the same on either rig.
+TEST(Measure, PostureAnglesDoNotReadALeanOfTheMappingFrame) {
+  auto h = syntheticHumanoid(20.0F);
+  const int head = h.mapping.joint(Role::head);
+  for (int k = 0; k < h.clip.frameCount(); ++k) {
+    h.clip.local(k, head).rotation = test::aboutX(15.0F);
+  }
+  HumanoidMapping leaning = armOnly(h.mapping);
+  const glm::quat lean = glm::angleAxis(glm::radians(5.0F), leaning.frame.right) *
+                         glm::angleAxis(glm::radians(3.0F), leaning.frame.forward);
+  leaning.frame.up = lean * leaning.frame.up;
+  leaning.frame.forward = lean * leaning.frame.forward;
+  leaning.frame.right = lean * leaning.frame.right;
+  const ClipMeasurements upright = measureClip(h.clip, armOnly(h.mapping), onePeriod(h.clip));
+  const ClipMeasurements m = measureClip(h.clip, leaning, onePeriod(h.clip));
+  EXPECT_NEAR(m.head_pitch_deg, upright.head_pitch_deg, 1e-3);
+  EXPECT_NEAR(m.head_roll_deg, upright.head_roll_deg, 1e-3);
+  EXPECT_NEAR(m.spine_pitch_deg, upright.spine_pitch_deg, 1e-3);
+  EXPECT_NEAR(m.spine_roll_deg, upright.spine_roll_deg, 1e-3);
+}
+
 } // namespace
 } // namespace emotionize

@@ -48,6 +48,27 @@ TEST(Posture, HeadPitchBendsTheHeadForwardByThatAngle) {
             h.clip.local(5, h.mapping.joint(Role::neck)).rotation);
 }
 
+// The mapper's frame may lean (measured in a rest pose leaning sideways): the offset is still
+// about the levelled right axis, so the head bends straight forward against the vertical, as
+// the report measures it.
+TEST(Posture, HeadPitchIsAgainstTheVerticalWhenTheMappingFrameLeans) {
+  auto h = syntheticHumanoid();
+  const glm::quat lean = glm::angleAxis(glm::radians(5.0F), h.mapping.frame.forward);
+  h.mapping.frame.up = lean * h.mapping.frame.up;
+  h.mapping.frame.right = lean * h.mapping.frame.right;
+  Clip clip = h.clip;
+  PostureSettings settings;
+  settings[PostureGroup::head].pitch_deg = 15.0;
+  applyPosture(clip, h.mapping, settings);
+  const int head = h.mapping.joint(Role::head);
+  const int top = clip.skeleton.find("headTop");
+  for (const int k : {0, 13, 60}) {
+    const glm::vec3 d = modelPosition(clip, k, top) - modelPosition(clip, k, head);
+    EXPECT_NEAR(pitchOf(d), 15.0F, 1e-3F) << "frame " << k;
+    EXPECT_NEAR(d.x, 0.0F, 1e-5F) << "frame " << k; // no sideways turn
+  }
+}
+
 TEST(Posture, SpineOffsetIsSpreadOverTheMappedSpineJoints) {
   const auto h = syntheticHumanoid();
   Clip clip = h.clip;
