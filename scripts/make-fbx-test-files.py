@@ -8,6 +8,8 @@ The project's own samples go through writers other than Assimp (the library that
   would be mislabelled);
 - ascii_walk.fbx: an ASCII FBX 7.4 file written by this script itself from samples/walk.bvh
   (no other ASCII FBX writer but Assimp's is available here), centimetres, Y-up;
+- mixamo_walk.fbx: the same under Mixamo's joint names ("mixamorig:Hips", "mixamorig:Spine1",
+  "mixamorig:HeadTop_End", ...), for the name presets;
 - broken/: one defect each (truncated, wrong magic, a node claiming a huge property count,
   FBX 6.1, no skeleton), for the error-message tests.
 
@@ -143,8 +145,22 @@ def add_animation(objects, connections, ids, model_id, joints, tracks, times):
                 connections.append(f'\tC: "OP",{curve},{node}, "d|{axis}"\n')
 
 
-def write_ascii_walk(path, animated=True):
+# Mixamo's names for samples/walk.bvh's joints where they differ (Mixamo's rigs have Spine1 for
+# the chest and "_End" tips); every name gets the "mixamorig:" namespace.
+MIXAMO_NAMES = {"Chest": "Spine1", "Head_end": "HeadTop_End", "LeftToeBase_end": "LeftToe_End",
+                "RightToeBase_end": "RightToe_End", "LeftHand_end": "LeftHandMiddle1",
+                "RightHand_end": "RightHandMiddle1"}
+
+
+def mixamo_name(name):
+    return "mixamorig:" + MIXAMO_NAMES.get(name, name)
+
+
+def write_ascii_walk(path, animated=True, rename=lambda name: name):
+    """samples/walk.bvh as ASCII FBX 7.4, each joint called rename(its BVH name)."""
     joints, frames, frame_time = read_bvh(SAMPLES / "walk.bvh")
+    for joint in joints:
+        joint["name"] = rename(joint["name"])
     fps = round(1.0 / frame_time)
     # Per joint and frame: translation (cm) and XYZ Euler angles (degrees).
     tracks = []
@@ -312,7 +328,8 @@ def export_fbx(path, axes, centimetres, leaf_bones=False):
 
 def key_every_bone():
     """Collada's exporter writes only bones with keys (and the rest pose, not the current pose,
-    for the others): key every bone's pose at every frame first."""
+    for the others): key every bone's pose at every frame first. A bone whose keys never change
+    still comes out in its rest pose (the walk's head, the wave's still limbs)."""
     scene = bpy.context.scene
     rig = next(obj for obj in scene.objects if obj.type == "ARMATURE")
     bpy.context.view_layer.objects.active = rig
@@ -523,6 +540,7 @@ def main():
     if bpy is not None:
         blender_exports()
     write_ascii_walk(OUT / "ascii_walk.fbx")
+    write_ascii_walk(OUT / "mixamo_walk.fbx", rename=mixamo_name)
     write_broken(OUT / "broken")
 
 

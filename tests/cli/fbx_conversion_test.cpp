@@ -1,17 +1,29 @@
 // FBX and Collada input end to end: the project's samples exported by Blender (binary FBX, metres
 // Y-up and centimetres Z-up; Collada, metres Z-up) and by scripts/make-fbx-test-files.py
-// itself (ASCII FBX 7.4, centimetres), see tests/data/fbx/. Each converts like its original:
+// itself (ASCII FBX 7.4, centimetres; once under the walk's own names, once under Mixamo's
+// "mixamorig:" names), see tests/data/fbx/. Each converts like its original:
 // - with --emotion neutral, the world position of every mapped joint within 0.1 mm of the
 //   original's conversion on every frame (Blender changes bone orientations and rest poses, so
 //   local transforms are not compared);
 // - every emotion's report numbers within the golden-file tolerances (1e-4 absolute + 1e-4
 //   relative) of the original's, same keys and array lengths; a number the report prints with
 //   few decimals (drift in cm with 3) may also differ by one unit of its last decimal, since a
-//   0.1 mm difference in position can move its rounding. Not for the walks Blender wrote: its
-//   BVH importer rebuilds the bones (new joint orientations, End Sites as bone tails), and the
-//   range modifier and the head-pitch measure read the joints' local axes and the head's leaf,
-//   so angry's drift before constraints moves by up to 2.5 cm and head pitch by 0.4 degrees
-//   (the positions of the mapped joints still agree within 0.1 mm);
+//   0.1 mm difference in position can move its rounding. The quality section is compared by its
+//   verdict, the breaches (which check on which joint, and its value); its other numbers are
+//   maxima over frames and contacts, and where two candidates tie (the equal steps of a cyclic
+//   walk, joints that do not move at all) the float noise of another rig's bone orientations
+//   picks another instant, contact or a noise-level peak (1e-4 deg/s against 0);
+// - what the files do not hold is left out, each with its reason:
+//   - Blender's Collada exporter writes a bone whose pose never changes in its rest pose, not
+//     in the pose the scene shows (README, Limits). The walk's head (a constant 3 degree tilt;
+//     a leaf, so no joint position shows it) is not in walk_m_zup.dae: compared without the
+//     head's pitch and roll. The wave's left arm, legs and spine hold still, so the Collada
+//     wave is a different pose (T-posed left arm, straight knees): its mesh only is compared;
+//   - Blender's FBX walks (bare skeletons, so no bind pose) have a mid-stride pose as their
+//     rest, where the BVH has its T-pose. The mapper measures the character's facing in the
+//     rest pose, which comes out 0.0025 degrees apart; the posture measures use the facing
+//     levelled (emotion/body_frame.hpp), so only the rolls read it, through the pitch: angry's
+//     spine roll, 0.036 degrees, moves by 3e-4. Those two are compared without the rolls;
 // - the wave's skinned mesh comes through: vertex count, weights summing to 1, one material;
 // - the Khronos validator finds no error or warning in the outputs.
 
@@ -65,7 +77,7 @@ Json readJson(const fs::path& path) {
 
 // Numbers within tolerance, same keys and array lengths; strings (paths, joint names) ignored.
 void compareNumbers(const Json& actual, const Json& expected, const std::string& path,
-                    std::vector<std::string>& differences) {
+                    const std::set<std::string>& skipped, std::vector<std::string>& differences) {
   if (differences.size() > 10) {
     return;
   }
@@ -84,22 +96,33 @@ void compareNumbers(const Json& actual, const Json& expected, const std::string&
     }
     if (expected.is_array()) {
       for (std::size_t i = 0; i < expected.size(); ++i) {
-        compareNumbers(actual[i], expected[i], path + "/" + std::to_string(i), differences);
+        compareNumbers(actual[i], expected[i], path + "/" + std::to_string(i), skipped,
+                       differences);
       }
     } else {
       for (const auto& [key, value] : expected.items()) {
-        // The quality section's peaks and their times are maxima of per-frame rates: where a
-        // joint barely moves (the wave's legs) they pick up the float noise of another rig's
-        // bone orientations, not the motion. Everything the modifiers and constraints did is
-        // still compared.
-        if (key == "quality") {
+        if (skipped.count(key) != 0) {
           continue;
         }
         if (!actual.contains(key)) {
           differences.push_back(path + ": no key '" + key + "'");
           continue;
         }
-        compareNumbers(actual[key], value, path + "/" + key, differences);
+        if (key == "quality") {
+          // The verdict only (see the top of the file): the breaches, in order, with their
+          // check and joint.
+          const Json& a = actual[key]["breaches"];
+          const Json& e = value["breaches"];
+          compareNumbers(a, e, path + "/quality/breaches", {"time_s"}, differences);
+          for (std::size_t i = 0; i < std::min(a.size(), e.size()); ++i) {
+            if (a[i]["check"] != e[i]["check"] || a[i]["joint"] != e[i]["joint"]) {
+              differences.push_back(path + "/quality/breaches/" + std::to_string(i) + ": " +
+                                    a[i].dump() + ", expected " + e[i].dump());
+            }
+          }
+          continue;
+        }
+        compareNumbers(actual[key], value, path + "/" + key, skipped, differences);
       }
     }
   }
@@ -109,9 +132,8 @@ class FbxConversionTest : public test::ScratchTest {
 protected:
   // Converts the original and the export with every emotion (neutral included) into folders of
   // their own, then compares.
-  enum class Reports { compared, notCompared };
   void expectSameAs(const fs::path& original, const std::string& exportName,
-                    const std::string& extension, Reports reports = Reports::compared) {
+                    const std::string& extension, const std::set<std::string>& skippedKeys = {}) {
     const fs::path exported = fbxData(exportName);
     const fs::path originalOut = scratch_ / "original";
     const fs::path exportedOut = scratch_ / "exported";
@@ -126,11 +148,14 @@ protected:
     expectSameWorldPositions(originalOut / (originalStem + ".neutral." + extension),
                              exportedOut / (stem + ".neutral." + extension));
     std::vector<std::string> differences;
-    if (reports == Reports::compared) {
-      const Json expected = readJson(originalOut / (originalStem + ".report.json"));
-      const Json actual = readJson(exportedOut / (stem + ".report.json"));
-      compareNumbers(actual["animations"], expected["animations"], "/animations", differences);
-      EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+    const Json expected = readJson(originalOut / (originalStem + ".report.json"));
+    const Json actual = readJson(exportedOut / (stem + ".report.json"));
+    ASSERT_EQ(expected["animations"].size(), 1U);
+    compareNumbers(actual["animations"], expected["animations"], "/animations", skippedKeys,
+                   differences);
+    EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+    for (const char* emotion : {"neutral", "angry", "sad", "happy"}) {
+      EXPECT_TRUE(expected["animations"][0]["emotions"].contains(emotion)) << emotion;
     }
 
     std::vector<fs::path> outputs;
@@ -180,23 +205,42 @@ protected:
   }
 };
 
+// The rolls read the facing the mapper measures in the rest pose (see the top of the file).
+const std::set<std::string> kBlenderFbxWalk{"head_roll_deg", "spine_roll_deg"};
+
 TEST_F(FbxConversionTest, BinaryFbxWalkInMetresYUpMatchesTheBvh) {
-  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_m_yup.fbx", "glb",
-               Reports::notCompared);
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_m_yup.fbx", "glb", kBlenderFbxWalk);
 }
 
 TEST_F(FbxConversionTest, BinaryFbxWalkInCentimetresZUpMatchesTheBvh) {
-  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_cm_zup.fbx", "glb",
-               Reports::notCompared);
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_cm_zup.fbx", "glb", kBlenderFbxWalk);
 }
 
 TEST_F(FbxConversionTest, AsciiFbxWalkInCentimetresMatchesTheBvh) {
   expectSameAs(test::sourceDir() / "samples/walk.bvh", "ascii_walk.fbx", "glb");
 }
 
-TEST_F(FbxConversionTest, ColladaWalkMatchesTheBvh) {
+// Mixamo's joint names ("mixamorig:Hips", "mixamorig:Spine1", ...) map through the name presets:
+// every role by its name, to the same joints as the walk's own names.
+TEST_F(FbxConversionTest, MixamoNamedFbxWalkMapsByNameAndMatchesTheBvh) {
+  expectSameAs(test::sourceDir() / "samples/walk.bvh", "mixamo_walk.fbx", "glb");
+  const Json report = readJson(scratch_ / "exported/mixamo_walk.report.json");
+  const Json original = readJson(scratch_ / "original/walk.report.json");
+  ASSERT_EQ(report["mapping"]["roles"].size(), original["mapping"]["roles"].size());
+  for (const auto& [role, entry] : original["mapping"]["roles"].items()) {
+    SCOPED_TRACE(role);
+    const Json& mapped = report["mapping"]["roles"][role];
+    EXPECT_EQ(mapped["found_by"], entry["found_by"]);
+    if (entry["joint"].is_string()) {
+      const std::string joint = entry["joint"];
+      EXPECT_EQ(mapped["joint"], "mixamorig:" + (joint == "Chest" ? std::string("Spine1") : joint));
+    }
+  }
+}
+
+TEST_F(FbxConversionTest, ColladaWalkMatchesTheBvhButForTheHead) {
   expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_m_zup.dae", "glb",
-               Reports::notCompared);
+               {"head_pitch_deg", "head_roll_deg"});
 }
 
 TEST_F(FbxConversionTest, BinaryFbxWaveInMetresYUpMatchesTheGltf) {
@@ -205,6 +249,10 @@ TEST_F(FbxConversionTest, BinaryFbxWaveInMetresYUpMatchesTheGltf) {
 
 TEST_F(FbxConversionTest, BinaryFbxWaveInCentimetresZUpMatchesTheGltf) {
   expectSameAs(test::sourceDir() / "samples/wave.gltf", "wave_cm_zup.fbx", "glb");
+}
+
+TEST_F(FbxConversionTest, TexturedFbxWaveMatchesTheGltf) {
+  expectSameAs(test::sourceDir() / "samples/wave.gltf", "wave_textured.fbx", "glb");
 }
 
 // Every vertex of mesh 0 as its attribute values (rounded to 1e-5), so equal vertices compare
