@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "emotion/profile_schema.hpp"
+#include "segment/action_class.hpp"
 
 namespace emotionize {
 
@@ -28,6 +29,20 @@ nlohmann::ordered_json profileToJson(const EmotionProfile& profile) {
       break;
     }
     }
+  }
+  for (const ActionClass action : kActionClasses) {
+    const ProfileSection& section = profile.section(action);
+    if (!section.present) {
+      continue;
+    }
+    nlohmann::ordered_json object = nlohmann::ordered_json::object();
+    for (const auto& [path, value] : section.numbers) {
+      object[Pointer(path)] = std::round(value * 1000.0) / 1000.0;
+    }
+    for (const auto& [path, value] : section.flags) {
+      object[Pointer(path)] = value;
+    }
+    out[std::string(actionClassName(action))] = std::move(object);
   }
   return out;
 }

@@ -95,6 +95,9 @@ CommandAction addConvertCommand(CLI::App& app) {
                  "character file: mapping and per-animation settings (JSON)");
   app.add_flag("!--no-constraints", o.constraints,
                "do not keep planted feet and effector targets in place");
+  app.add_flag("--keep-path", o.keep_path,
+               "the stride keeps the source's root path and footprints (for clips that must "
+               "end where they did)");
   app.add_flag("--quality-errors", o.quality_errors,
                "make motion-quality breaches (lurches, leg spins, knees past straight, feet "
                "through the floor or sliding, broken loops) errors: the input fails (exit 2) and "

@@ -19,6 +19,7 @@
 #include "io/atomic_file.hpp"
 #include "mapping/mapping_json.hpp"
 #include "pipeline/report.hpp"
+#include "segment/action_class.hpp"
 #include "segment/segment_settings.hpp"
 #include "segment/segmentation_json.hpp"
 
@@ -42,6 +43,9 @@ void printTable(const PreparedClip& s) {
               clip.name.c_str(), clip.frameCount(), clip.fps, clip.duration(),
               std::string(roleName(seg.main_effector)).c_str(),
               joint >= 0 ? clip.skeleton.names[joint].c_str() : "unmapped");
+  std::printf("  action: %s (hips travel %.2f m, %d contact alternations)\n",
+              std::string(actionClassName(seg.action.action)).c_str(),
+              static_cast<double>(seg.action.travel_m), seg.action.contact_alternations);
   std::printf("  %-6s %-11s %-17s %-9s %9s %8s\n", "period", "frames", "time (s)", "category",
               "peak m/s", "path m");
   int index = 1;

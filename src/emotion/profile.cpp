@@ -51,18 +51,47 @@ std::vector<Role> postureGroupRoles(PostureGroup group) {
   return {};
 }
 
+namespace {
+
+double scaled(const ProfileKey& key, double value, double intensity) {
+  return key.rule == IntensityRule::power ? std::pow(value, intensity) : value * intensity;
+}
+
+} // namespace
+
+EmotionProfile profileForAction(const EmotionProfile& profile, ActionClass action) {
+  EmotionProfile out = profile;
+  const ProfileSection& section = profile.section(action);
+  for (const auto& [path, value] : section.numbers) {
+    if (const ProfileKey* key = findProfileKey(path)) {
+      key->set(out, value);
+    }
+  }
+  for (const auto& [path, value] : section.flags) {
+    if (const ProfileKey* key = findProfileKey(path)) {
+      key->flag(out) = value;
+    }
+  }
+  out.sections = {};
+  return out;
+}
+
 EmotionProfile scaleIntensity(const EmotionProfile& profile, double intensity) {
   EmotionProfile out = profile;
   for (const ProfileKey& key : profileSchema()) {
     if (key.kind != KeyKind::number) {
       continue;
     }
-    const std::optional<double> value = key.get(out);
-    if (!value) {
-      continue;
+    if (const std::optional<double> value = key.get(out)) {
+      key.set(out, scaled(key, *value, intensity));
     }
-    key.set(out,
-            key.rule == IntensityRule::power ? std::pow(*value, intensity) : *value * intensity);
+  }
+  for (ProfileSection& section : out.sections) {
+    for (auto& [path, value] : section.numbers) {
+      if (const ProfileKey* key = findProfileKey(path)) {
+        value = scaled(*key, value, intensity);
+      }
+    }
   }
   return out;
 }

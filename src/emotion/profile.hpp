@@ -9,6 +9,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -81,6 +82,33 @@ struct PostureSettings {
   [[nodiscard]] PostureOffset& operator[](PostureGroup g) { return groups[static_cast<int>(g)]; }
 };
 
+// What acting changes beyond range, posture and speed (issue 14), in anatomical terms; each
+// is its own modifier (modify/trunk_flexion.hpp, arm_carriage.hpp, shoulder_offset.hpp,
+// stride.hpp). Degrees; the identity is 0 (factor: 1).
+struct ActingSettings {
+  // Forward bend of the trunk, spread evenly over the mapped spine, chest, upperChest and neck
+  // (about the character's right axis), the head and shoulders keeping their orientation.
+  double trunk_flexion_deg = 0.0;
+  // A constant elbow flexion (about each elbow's own hinge axis, positive bends more) and
+  // upper-arm abduction (about the forward axis, positive away from the body) on both sides.
+  double elbow_flexion_deg = 0.0;
+  double arm_abduction_deg = 0.0;
+  // Shoulder girdle (shoulder joints) raised and brought forward, the arms keeping their
+  // direction: where the arm hangs from moves, not where it points.
+  double shoulder_elevation_deg = 0.0;
+  double shoulder_protraction_deg = 0.0;
+  // Locomotion: root travel and footprints scaled together (1 unchanged).
+  double stride_factor = 1.0;
+};
+
+// A per-class section of a profile (/locomotion, /gesture): the keys it overrides, by their
+// base path ("/range/scale_A"), with their values.
+struct ProfileSection {
+  bool present = false; // the profile has this section (it may be empty)
+  std::map<std::string, double> numbers;
+  std::map<std::string, bool> flags;
+};
+
 struct EmotionProfile {
   std::string name;
   std::string description;
@@ -89,11 +117,24 @@ struct EmotionProfile {
   SpeedSettings speed;
   RangeSettings range;
   PostureSettings posture;
+  ActingSettings acting;
+  std::array<ProfileSection, 2> sections{}; // by ActionClass (locomotion, gesture)
+
+  [[nodiscard]] const ProfileSection& section(ActionClass action) const {
+    return sections[static_cast<int>(action)];
+  }
+  [[nodiscard]] ProfileSection& section(ActionClass action) {
+    return sections[static_cast<int>(action)];
+  }
 };
 
+// The profile for a clip of class `action`: the shared base with that class's section applied
+// over it; the result has no sections.
+[[nodiscard]] EmotionProfile profileForAction(const EmotionProfile& profile, ActionClass action);
+
 // 0 gives the identity, 1 the profile as it is, 2 exaggerates: multiplicative factors become
-// factor^intensity, additive values (degrees, sharpness) value × intensity. Flags and texts
-// are kept.
+// factor^intensity, additive values (degrees, sharpness) value × intensity, in the base and in
+// every section alike. Flags and texts are kept.
 [[nodiscard]] EmotionProfile scaleIntensity(const EmotionProfile& profile, double intensity);
 
 } // namespace emotionize

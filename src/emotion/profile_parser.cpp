@@ -10,6 +10,7 @@
 #include "core/json_text.hpp"
 #include "emotion/closest_match.hpp"
 #include "emotion/profile_schema.hpp"
+#include "segment/action_class.hpp"
 
 namespace emotionize {
 namespace {
@@ -58,7 +59,7 @@ public:
 
   Result<EmotionProfile> parse(const json& document) {
     EmotionProfile profile;
-    if (Status status = visit(document, "", profile); !status) {
+    if (Status status = visit(document, "", "", profile, nullptr); !status) {
       return status.error();
     }
     for (const ProfileKey& key : profileSchema()) {
@@ -74,8 +75,9 @@ private:
     return Error{display_ + ": " + (pointer.empty() ? "/" : pointer), std::move(what)};
   }
 
-  // The valid keys directly inside the object at `pointer`.
-  std::vector<std::string> childKeys(const std::string& pointer) const {
+  // The valid keys directly inside the object at `pointer` of the base (of a section: no
+  // texts; at the top of the base: the sections too).
+  std::vector<std::string> childKeys(const std::string& pointer, bool inSection) const {
     std::vector<std::string> keys;
     const auto addChild = [&](const std::string& path) {
       if (path.size() > pointer.size() && path.compare(0, pointer.size(), pointer) == 0 &&
@@ -91,65 +93,107 @@ private:
       addChild(object);
     }
     for (const ProfileKey& key : profileSchema()) {
-      addChild(key.path);
+      if (!inSection || key.kind != KeyKind::text) {
+        addChild(key.path);
+      }
+    }
+    if (!inSection && pointer.empty()) {
+      for (const ActionClass action : kActionClasses) {
+        keys.emplace_back(actionClassName(action));
+      }
     }
     return keys;
   }
 
-  Status visit(const json& node, const std::string& pointer, EmotionProfile& profile) {
+  // `pointer` is where `node` is in the document, `base` the same place in the base profile
+  // (they differ inside a section, which then receives the values).
+  Status visit(const json& node, const std::string& pointer, const std::string& base,
+               EmotionProfile& profile, ProfileSection* section) {
     if (!node.is_object()) {
       return fail(pointer, "expected an object, got " + describe(node));
     }
     for (const auto& [name, value] : node.items()) {
-      const std::string path = pointer + "/" + escapePointerToken(name);
-      if (objects_.contains(path)) {
-        if (Status status = visit(value, path, profile); !status) {
+      const std::string token = escapePointerToken(name);
+      const std::string path = pointer + "/" + token;
+      const std::string basePath = base + "/" + token;
+      if (section == nullptr && pointer.empty()) {
+        if (const std::optional<ActionClass> action = sectionNamed(name)) {
+          ProfileSection& target = profile.section(*action);
+          target.present = true;
+          if (Status status = visit(value, path, "", profile, &target); !status) {
+            return status;
+          }
+          continue;
+        }
+      }
+      if (objects_.contains(basePath)) {
+        if (Status status = visit(value, path, basePath, profile, section); !status) {
           return status;
         }
         continue;
       }
-      const auto& schema = profileSchema();
-      const auto key = std::find_if(schema.begin(), schema.end(),
-                                    [&](const ProfileKey& k) { return k.path == path; });
-      if (key == schema.end()) {
+      const ProfileKey* key = findProfileKey(basePath);
+      if (key == nullptr || (section != nullptr && key->kind == KeyKind::text)) {
         std::string what = "unknown key";
-        if (const auto suggestion = closestMatch(name, childKeys(pointer))) {
+        if (const auto suggestion = closestMatch(name, childKeys(base, section != nullptr))) {
           what += "; did you mean '" + *suggestion + "'?";
         }
         return fail(path, what);
       }
-      if (Status status = assign(*key, value, profile); !status) {
+      if (Status status = assign(*key, path, value, profile, section); !status) {
         return status;
       }
-      seen_.insert(path);
+      if (section == nullptr) {
+        seen_.insert(path);
+      }
     }
     return {};
   }
 
-  Status assign(const ProfileKey& key, const json& value, EmotionProfile& profile) const {
+  static std::optional<ActionClass> sectionNamed(const std::string& name) {
+    for (const ActionClass action : kActionClasses) {
+      if (name == actionClassName(action)) {
+        return action;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Checks `value` against `key` (found at `path`) and stores it in the profile, or in the
+  // section when there is one.
+  Status assign(const ProfileKey& key, const std::string& path, const json& value,
+                EmotionProfile& profile, ProfileSection* section) const {
     switch (key.kind) {
     case KeyKind::text:
       if (!value.is_string()) {
-        return fail(key.path, "expected a string, got " + describe(value));
+        return fail(path, "expected a string, got " + describe(value));
       }
       key.text(profile) = value.get<std::string>();
       return {};
     case KeyKind::boolean:
       if (!value.is_boolean()) {
-        return fail(key.path, "expected true or false, got " + describe(value));
+        return fail(path, "expected true or false, got " + describe(value));
       }
-      key.flag(profile) = value.get<bool>();
+      if (section != nullptr) {
+        section->flags[key.path] = value.get<bool>();
+      } else {
+        key.flag(profile) = value.get<bool>();
+      }
       return {};
     case KeyKind::number: {
       const std::string range = "[" + formatNumber(key.min) + ", " + formatNumber(key.max) + "]";
       if (!value.is_number()) {
-        return fail(key.path, "expected a number in " + range + ", got " + describe(value));
+        return fail(path, "expected a number in " + range + ", got " + describe(value));
       }
       const double number = value.get<double>();
       if (!std::isfinite(number) || number < key.min || number > key.max) {
-        return fail(key.path, "expected a number in " + range + ", got " + value.dump());
+        return fail(path, "expected a number in " + range + ", got " + value.dump());
       }
-      key.set(profile, number);
+      if (section != nullptr) {
+        section->numbers[key.path] = number;
+      } else {
+        key.set(profile, number);
+      }
       return {};
     }
     }

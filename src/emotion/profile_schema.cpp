@@ -35,6 +35,11 @@ ProfileKey number(std::string path, double min, double max, std::string unit, st
 constexpr double kMaxFactor = 4.0;
 constexpr double kMinTempo = 0.1;
 constexpr double kMaxOffsetDeg = 60.0;
+constexpr double kMaxTrunkFlexionDeg = 45.0;
+constexpr double kMaxArmOffsetDeg = 60.0;
+constexpr double kMaxShoulderOffsetDeg = 30.0;
+constexpr double kMinStride = 0.5;
+constexpr double kMaxStride = 2.0;
 
 void addSpeed(std::vector<ProfileKey>& keys) {
   const auto speed = [](Member m) {
@@ -135,6 +140,43 @@ void addPosture(std::vector<ProfileKey>& keys) {
   }
 }
 
+void addActing(std::vector<ProfileKey>& keys) {
+  using ActingMember = double ActingSettings::*;
+  const auto acting = [](ActingMember m) {
+    return [m](auto& p) -> auto& {
+      return p.acting.*m;
+    };
+  };
+  keys.push_back(number("/trunk/flexion_deg", -kMaxTrunkFlexionDeg, kMaxTrunkFlexionDeg, "degrees",
+                        "forward bend of the trunk, spread evenly over the mapped spine, chest, "
+                        "upperChest and neck (about the character's right axis; positive "
+                        "forward); the head and shoulders keep their orientation",
+                        IntensityRule::linear, acting(&ActingSettings::trunk_flexion_deg)));
+  keys.push_back(number("/arms/elbow_flexion_deg", -kMaxArmOffsetDeg, kMaxArmOffsetDeg, "degrees",
+                        "constant elbow flexion on both sides, about each elbow's hinge axis "
+                        "measured from the clip; positive bends more (never past straight)",
+                        IntensityRule::linear, acting(&ActingSettings::elbow_flexion_deg)));
+  keys.push_back(number("/arms/abduction_deg", -kMaxArmOffsetDeg, kMaxArmOffsetDeg, "degrees",
+                        "constant upper-arm abduction on both sides, about the forward axis; "
+                        "positive away from the body (the forearm follows)",
+                        IntensityRule::linear, acting(&ActingSettings::arm_abduction_deg)));
+  keys.push_back(number("/shoulders/elevation_deg", -kMaxShoulderOffsetDeg, kMaxShoulderOffsetDeg,
+                        "degrees",
+                        "shoulder joints raised (positive) or dropped, about the forward axis; "
+                        "the arms keep their direction",
+                        IntensityRule::linear, acting(&ActingSettings::shoulder_elevation_deg)));
+  keys.push_back(number("/shoulders/protraction_deg", -kMaxShoulderOffsetDeg, kMaxShoulderOffsetDeg,
+                        "degrees",
+                        "shoulder joints brought forward (positive) or back, about the up "
+                        "axis; the arms keep their direction",
+                        IntensityRule::linear, acting(&ActingSettings::shoulder_protraction_deg)));
+  keys.push_back(number("/stride/factor", kMinStride, kMaxStride, "factor",
+                        "locomotion: the hips' horizontal travel and the footprints scaled "
+                        "together, the feet planted on the new footprints (--keep-path keeps "
+                        "the source's)",
+                        IntensityRule::power, acting(&ActingSettings::stride_factor)));
+}
+
 std::vector<ProfileKey> buildSchema() {
   std::vector<ProfileKey> keys;
   keys.push_back(
@@ -148,6 +190,7 @@ std::vector<ProfileKey> buildSchema() {
   addSpeed(keys);
   addRange(keys);
   addPosture(keys);
+  addActing(keys);
   return keys;
 }
 
@@ -156,6 +199,15 @@ std::vector<ProfileKey> buildSchema() {
 const std::vector<ProfileKey>& profileSchema() {
   static const std::vector<ProfileKey> keys = buildSchema();
   return keys;
+}
+
+const ProfileKey* findProfileKey(std::string_view path) {
+  for (const ProfileKey& key : profileSchema()) {
+    if (key.path == path) {
+      return &key;
+    }
+  }
+  return nullptr;
 }
 
 } // namespace emotionize

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "emotion/profile.hpp"
@@ -37,5 +38,14 @@ struct ProfileKey {
 };
 
 [[nodiscard]] const std::vector<ProfileKey>& profileSchema();
+
+// The key at a base path ("/range/scale_A"), or nullptr.
+[[nodiscard]] const ProfileKey* findProfileKey(std::string_view path);
+
+// The per-class sections (/locomotion, /gesture): each may hold any number or flag key of the
+// base under its own name ("/locomotion/range/scale_A"), overriding the base for clips of that
+// class, named as segment/action_class.hpp actionClassName names it. Texts (/name,
+// /description, /source) are the base's only.
+inline constexpr ActionClass kActionClasses[] = {ActionClass::locomotion, ActionClass::gesture};
 
 } // namespace emotionize

@@ -111,7 +111,8 @@ Result<EffectorTarget> readTarget(const Reader& r, const nlohmann::json& value,
 Result<AnimationSettings> readAnimation(const Reader& r, const nlohmann::json& value,
                                         const std::string& pointer) {
   if (auto bad =
-          r.object(value, pointer, {"main_effector", "period_boundaries_s", "effector_targets"})) {
+          r.object(value, pointer,
+                   {"main_effector", "period_boundaries_s", "effector_targets", "keep_path"})) {
     return *bad;
   }
   AnimationSettings settings;
@@ -139,6 +140,13 @@ Result<AnimationSettings> readAnimation(const Reader& r, const nlohmann::json& v
       }
       settings.period_boundaries_s.push_back(*t);
     }
+  }
+  if (value.contains("keep_path")) {
+    const Result<bool> keep = r.flag(value["keep_path"], pointer + "/keep_path");
+    if (!keep) {
+      return keep.error();
+    }
+    settings.keep_path = *keep;
   }
   if (value.contains("effector_targets")) {
     const nlohmann::json& list = value["effector_targets"];
@@ -237,6 +245,9 @@ AnimationSettings settingsFor(const CharacterFile& character, const std::string&
     }
     if (!entry.effector_targets.empty()) {
       merged.effector_targets = entry.effector_targets;
+    }
+    if (entry.keep_path) {
+      merged.keep_path = entry.keep_path;
     }
   }
   return merged;

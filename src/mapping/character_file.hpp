@@ -41,6 +41,9 @@ struct AnimationSettings {
   std::optional<Role> main_effector;
   std::vector<double> period_boundaries_s;
   std::vector<EffectorTarget> effector_targets;
+  // The stride keeps the source's root path and footprints (as --keep-path): for clips that
+  // must end where they did.
+  std::optional<bool> keep_path;
 };
 
 struct CharacterFile {

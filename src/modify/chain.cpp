@@ -5,10 +5,14 @@
 
 #include "emotion/measure.hpp"
 #include "emotion/profile_schema.hpp"
+#include "modify/arm_carriage.hpp"
 #include "modify/hinge_limits.hpp"
 #include "modify/posture.hpp"
 #include "modify/range.hpp"
+#include "modify/shoulder_offset.hpp"
 #include "modify/speed.hpp"
+#include "modify/stride.hpp"
+#include "modify/trunk_flexion.hpp"
 
 namespace emotionize {
 namespace {
@@ -62,9 +66,13 @@ TimeWarp identityWarp(const Clip& clip) {
 
 std::string_view domainName(Domain domain) {
   switch (domain) {
-  case Domain::speed: return "speed";
   case Domain::range: return "range";
   case Domain::posture: return "posture";
+  case Domain::trunk: return "trunk";
+  case Domain::shoulders: return "shoulders";
+  case Domain::arms: return "arms";
+  case Domain::stride: return "stride";
+  case Domain::speed: return "speed";
   }
   return "speed";
 }
@@ -82,7 +90,10 @@ Result<EmotionResult> applyEmotion(const PreparedClip& input, const EmotionProfi
   const Clip& clip = input.clip();
   const HumanoidMapping& mapping = input.mapping();
   const Segmentation& segmentation = input.segmentation();
-  const EmotionProfile scaled = scaleIntensity(profile, options.intensity);
+  const ActionClass action = segmentation.action.action;
+  const EmotionProfile scaled =
+      scaleIntensity(profileForAction(profile, action), options.intensity);
+  const ActingSettings& acting = scaled.acting;
   const auto runs = [&](Domain d) { return options.domains.contains(d); };
 
   const double fps = options.output_fps > 0.0 ? options.output_fps : clip.fps;
@@ -102,16 +113,30 @@ Result<EmotionResult> applyEmotion(const PreparedClip& input, const EmotionProfi
     if (runs(Domain::posture)) {
       applyPosture(work, mapping, scaled.posture);
     }
-    if (runs(Domain::range) || runs(Domain::posture)) {
-      limitHinges(work, measureHingeLimits(clip, mapping));
+    if (runs(Domain::trunk)) {
+      applyTrunkFlexion(work, mapping, acting.trunk_flexion_deg);
     }
+    if (runs(Domain::shoulders)) {
+      applyShoulderOffset(work, mapping, acting.shoulder_elevation_deg,
+                          acting.shoulder_protraction_deg);
+    }
+    const std::vector<HingeLimit> hinges = measureHingeLimits(clip, mapping);
+    if (runs(Domain::arms)) {
+      applyArmCarriage(work, mapping, hinges, acting.elbow_flexion_deg, acting.arm_abduction_deg);
+    }
+    limitHinges(work, hinges);
     const SpeedSettings speed = runs(Domain::speed) ? scaled.speed : SpeedSettings{};
     result.warp = buildTimeWarp(work, mapping, segmentation, speed, fps);
+    // After the warp is built: the stride changes where the body goes, not its timing (the
+    // warp's shaping reads the main effector, often a foot, whose path the stride changes).
+    if (runs(Domain::stride) && action == ActionClass::locomotion && !options.keep_path) {
+      result.stride = applyStride(work, mapping, segmentation, hinges, acting.stride_factor);
+    }
     result.clip = resampleClip(work, result.warp);
     summary.measured_after =
         measureClip(result.clip, mapping, warpSegmentation(segmentation, result.warp));
   }
-  for (const Domain d : {Domain::range, Domain::posture, Domain::speed}) {
+  for (const Domain d : kAllDomains) {
     if (runs(d)) {
       summary.domains.push_back(d);
     }
@@ -119,6 +144,8 @@ Result<EmotionResult> applyEmotion(const PreparedClip& input, const EmotionProfi
   summary.profile_name = profile.name;
   summary.profile_file = profile.file.string();
   summary.profile_source = profile.source;
+  summary.action_class = action;
+  summary.section_applied = profile.section(action).present;
   summary.intensity = options.intensity;
   summary.fps_before = clip.fps;
   summary.fps_after = fps;

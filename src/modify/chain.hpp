@@ -3,6 +3,11 @@
 // time warp comes last so it resamples the modified poses). Pure: the input clip is not
 // changed, and the output keeps its skeleton and name.
 //
+// The profile applied is the base with the section for the clip's action class over it
+// (profileForAction; the class is the segmentation's). Acting modifiers run after posture:
+// trunk flexion, shoulders, arm carriage, then the stride (locomotion only, and not with
+// keep_path) before the time warp.
+//
 // Intensity (0 to 2) scales the profile from the identity first (scaleIntensity); at 0, or
 // with the neutral profile, the output's joint transforms equal the input's (within 1e-6).
 // `domains` runs part of the chain (--only / --skip); a skipped speed still resamples when
@@ -22,19 +27,26 @@
 #include "emotion/measure.hpp"
 #include "emotion/prepared_clip.hpp"
 #include "emotion/profile.hpp"
+#include "modify/stride.hpp"
 #include "modify/time_warp.hpp"
 #include "segment/segmentation.hpp"
 
 namespace emotionize {
 
-enum class Domain { speed, range, posture };
+// The chain's modifiers, for --only / --skip, in chain order.
+enum class Domain { range, posture, trunk, shoulders, arms, stride, speed };
+inline constexpr Domain kAllDomains[] = {Domain::range,     Domain::posture, Domain::trunk,
+                                         Domain::shoulders, Domain::arms,    Domain::stride,
+                                         Domain::speed};
 
 [[nodiscard]] std::string_view domainName(Domain domain); // "speed"
 
 struct ChainOptions {
   double intensity = 1.0; // [0, 2]
-  std::set<Domain> domains = {Domain::speed, Domain::range, Domain::posture};
+  std::set<Domain> domains{std::begin(kAllDomains), std::end(kAllDomains)};
   double output_fps = 0.0; // 0 = the input's fps
+  // --keep-path: the stride leaves root travel and footprints as the source's.
+  bool keep_path = false;
 };
 
 // One period of the source and where the output shows it; times in seconds on each clip's own
@@ -53,6 +65,10 @@ struct EmotionSummary {
   std::string profile_name;
   std::string profile_file; // empty for a profile made in memory
   std::string profile_source;
+  // The clip's action class and whether the profile had a section for it (else the base
+  // alone was applied).
+  ActionClass action_class = ActionClass::gesture;
+  bool section_applied = false;
   double intensity = 1.0;
   std::vector<Domain> domains; // those that ran, in chain order (range, posture, speed)
   double fps_before = 0.0;
@@ -67,6 +83,9 @@ struct EmotionSummary {
 struct EmotionResult {
   Clip clip;
   TimeWarp warp; // output frame -> source frame
+  // The stride's shift of the body per source frame (modify/stride.hpp); the constraint pass
+  // plants the feet on the footprints it moves. Empty when the stride did not run.
+  StrideShift stride;
   EmotionSummary summary;
 };
 

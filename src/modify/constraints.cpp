@@ -120,8 +120,8 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
 
   float targetError = 0.0F;
   for (int k = out.first; k <= out.last; ++k) {
-    targetError =
-        std::max(targetError, glm::length(held[k - out.first] - warped.model(k, foot).translation));
+    targetError = std::max(targetError, glm::length(held[k - out.first] - locked.footprint_shift -
+                                                    warped.model(k, foot).translation));
   }
   float correction = 0.0F;
   float pelvisDrop = 0.0F;
@@ -159,7 +159,8 @@ ContactSummary summarizeContact(const LockedContact& locked, const LegChain& leg
 
 ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWarp& warp,
                                   const HumanoidMapping& mapping, const Segmentation& segmentation,
-                                  const std::vector<EffectorTarget>& targets) {
+                                  const std::vector<EffectorTarget>& targets,
+                                  const StrideShift& stride) {
   ConstraintResult result;
   TimeWarp usedWarp = warp;
   std::optional<std::string> problem;
@@ -188,16 +189,21 @@ ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWa
     sourceJoints.push_back(mapping.joint(target.effector));
   }
   const WarpedSource warped(source, usedWarp, sourceJoints);
-  const std::vector<LockedContact> locked = planContacts(segmentation, legs, source, usedWarp);
+  std::vector<LockedContact> locked = planContacts(segmentation, legs, source, usedWarp);
+  for (LockedContact& contact : locked) {
+    contact.footprint_shift = footprintShift(stride, contact.contact, segmentation.loops);
+  }
+  const glm::vec3 loopShift = stride.per_frame.empty() ? glm::vec3(0.0F) : stride.per_frame.back();
   // The source itself, frame for frame (the neutral profile): every planted foot already is
   // where the source has it, so holding it could only add the IK's rounding and bend the legs
   // the source holds straight. The report then measures the unchanged clip.
   if (!showsSourceUnchanged(output, source, usedWarp)) {
-    lockFeet(output, source, warped, mapping, legs, locked, blendFrames, segmentation.loops);
+    lockFeet(output, source, warped, mapping, legs, locked, blendFrames, segmentation.loops,
+             loopShift);
   }
   result.blend_frames = blendFrames;
   result.effector_targets =
-      holdEffectorTargets(output, source, usedWarp, warped, mapping, targets, blendFrames);
+      holdEffectorTargets(output, source, usedWarp, warped, mapping, targets, blendFrames, stride);
 
   std::array<double, 3> sums{};
   int held = 0;

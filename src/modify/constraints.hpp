@@ -32,6 +32,7 @@
 #include "mapping/character_file.hpp"
 #include "mapping/humanoid_mapping.hpp"
 #include "modify/effector_targets.hpp"
+#include "modify/stride.hpp"
 #include "modify/time_warp.hpp"
 #include "segment/segmentation.hpp"
 
@@ -83,8 +84,12 @@ inline constexpr double kConstraintBlendSeconds = 0.1;
 
 // Changes `output` in place; the result says what it did (a caller after the held clip alone
 // may ignore it).
+// `stride` (modify/stride.hpp, from the chain) moves each footprint by its contact's shift and
+// each effector target by the shift at its time: the feet are planted there, and the target
+// errors are measured from there.
 ConstraintResult applyConstraints(Clip& output, const Clip& source, const TimeWarp& warp,
                                   const HumanoidMapping& mapping, const Segmentation& segmentation,
-                                  const std::vector<EffectorTarget>& targets);
+                                  const std::vector<EffectorTarget>& targets,
+                                  const StrideShift& stride = {});
 
 } // namespace emotionize

@@ -46,7 +46,7 @@ std::vector<TargetOutcome> holdEffectorTargets(Clip& output, const Clip& source,
                                                const TimeWarp& warp, const WarpedSource& warped,
                                                const HumanoidMapping& mapping,
                                                const std::vector<EffectorTarget>& targets,
-                                               int blend_frames) {
+                                               int blend_frames, const StrideShift& stride) {
   assert(warp.outputFrameCount() == output.frameCount());
   std::vector<TargetOutcome> outcomes;
   std::vector<int> changed; // joints whose rotations a hold turned
@@ -75,7 +75,9 @@ std::vector<TargetOutcome> holdEffectorTargets(Clip& output, const Clip& source,
     std::vector<Transform> sourceModel;
     sampleLocalPose(source, sourceFrame, sourcePose);
     localToModel(source.skeleton, sourcePose, sourceModel);
-    const Transform goal = sourceModel[chain->end];
+    const glm::vec3 moved = shiftAt(stride, sourceFrame);
+    Transform goal = sourceModel[chain->end];
+    goal.translation += moved;
     const int held = closestOutputFrame(sourceFrame, warp);
     const auto errors = [&](const Clip& clip) {
       const Transform end = modelPose(clip, held)[chain->end];
@@ -88,7 +90,11 @@ std::vector<TargetOutcome> holdEffectorTargets(Clip& output, const Clip& source,
     const OutputInterval instant{held, held};
     for (int k = std::max(0, held - blend_frames);
          k <= std::min(output.frameCount() - 1, held + blend_frames); ++k) {
-      const Transform& reference = k == held ? goal : warped.model(k, chain->end);
+      Transform reference = goal;
+      if (k != held) {
+        reference = warped.model(k, chain->end);
+        reference.translation += moved;
+      }
       const std::span<Transform> local = framePoseOf(output, k);
       const float weight = holdWeight(k, instant, blend_frames);
       if (target.position) {

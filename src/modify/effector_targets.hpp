@@ -17,6 +17,7 @@
 #include "core/clip.hpp"
 #include "mapping/character_file.hpp"
 #include "mapping/humanoid_mapping.hpp"
+#include "modify/stride.hpp"
 #include "modify/time_warp.hpp"
 #include "modify/warped_source.hpp"
 
@@ -46,10 +47,12 @@ struct TargetOutcome {
 
 // Changes `output` in place (it must be hemisphere-continuous, as a valid Clip is; only the
 // held chains' tracks are re-aligned afterwards); `warp` has one source frame per output frame.
+// With a stride (modify/stride.hpp) a target moves with the body: by the shift at its time.
 // Returns one outcome per target, in order.
 [[nodiscard]] std::vector<TargetOutcome>
 holdEffectorTargets(Clip& output, const Clip& source, const TimeWarp& warp,
                     const WarpedSource& warped, const HumanoidMapping& mapping,
-                    const std::vector<EffectorTarget>& targets, int blend_frames);
+                    const std::vector<EffectorTarget>& targets, int blend_frames,
+                    const StrideShift& stride = {});
 
 } // namespace emotionize

@@ -206,7 +206,8 @@ std::vector<LockedContact> planContacts(const Segmentation& segmentation,
 
 void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
               const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
-              const std::vector<LockedContact>& locked, int blend_frames, bool loop) {
+              const std::vector<LockedContact>& locked, int blend_frames, bool loop,
+              const glm::vec3& loop_shift) {
   const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
   const std::vector<Floors> floors = sourceFloors(source, warped, legs, up);
@@ -221,16 +222,23 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
     const std::span<Transform> local(output.frames.data() + static_cast<size_t>(k) * joints,
                                      static_cast<size_t>(joints));
     std::vector<float> weight(legs.size(), 0.0F);
+    std::vector<glm::vec3> shift(legs.size(), glm::vec3(0.0F)); // of the strongest hold
+    const auto hold = [&](int leg, float w, const glm::vec3& footprint) {
+      if (w > weight[leg]) {
+        weight[leg] = w;
+        shift[leg] = footprint;
+      }
+    };
     for (const LockedContact& c : locked) {
       if (c.leg < 0) {
         continue;
       }
-      weight[c.leg] = std::max(weight[c.leg], holdWeight(k, c.output, blend_frames));
+      hold(c.leg, holdWeight(k, c.output, blend_frames), c.footprint_shift);
       if (loop) {
         // The last output frame is the first: a hold near one end reaches round the seam.
         const int cycle = output.frameCount() - 1;
-        weight[c.leg] = std::max({weight[c.leg], holdWeight(k + cycle, c.output, blend_frames),
-                                  holdWeight(k - cycle, c.output, blend_frames)});
+        hold(c.leg, holdWeight(k + cycle, c.output, blend_frames), c.footprint_shift - loop_shift);
+        hold(c.leg, holdWeight(k - cycle, c.output, blend_frames), c.footprint_shift + loop_shift);
       }
     }
 
@@ -238,7 +246,7 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
     for (size_t i = 0; i < legs.size(); ++i) {
       if (weight[i] > 0.0F) {
         ancestorsToModel(output.skeleton, local, legs[i].chain.end, model);
-        const glm::vec3 target = warped.model(k, legs[i].chain.end).translation;
+        const glm::vec3 target = warped.model(k, legs[i].chain.end).translation + shift[i];
         drop = std::max(drop, weight[i] * loweringNeeded(model, legs[i], target, up));
       }
     }
@@ -252,7 +260,8 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
       }
       const LegChain& leg = legs[i];
       const Transform& sourceFoot = warped.model(k, leg.chain.end);
-      ChainGoal goal{sourceFoot.translation, std::nullopt, weight[i], std::nullopt, std::nullopt};
+      ChainGoal goal{sourceFoot.translation + shift[i], std::nullopt, weight[i], std::nullopt,
+                     std::nullopt};
       if (leg.toes >= 0) {
         goal.end_rotation = sourceFoot.rotation;
       }

@@ -13,8 +13,9 @@
 // source's floor level).
 //
 // Only thigh, shin, foot and toe local rotations and the hips joint's local translation change;
-// horizontal root motion stays the source's, retimed by the warp, so the planted feet and the
-// pelvis move together as in the source.
+// horizontal root motion stays the chain's (the source's retimed by the warp, scaled by a
+// stride), so the planted feet and the pelvis move together as in the source when each
+// contact's footprint_shift is the stride's.
 
 #include <optional>
 #include <string>
@@ -51,6 +52,9 @@ struct LockedContact {
   OutputInterval output; // output frames
   std::string not_held;  // why the contact was not held (no leg chain for its side, frames
                          // outside the source, no output frame shows it); empty when held
+  // Where the footprint moved with the stride (modify/stride.hpp): the foot is planted at the
+  // time-warped source's position plus this model-space offset.
+  glm::vec3 footprint_shift{0.0F};
 };
 
 // Every contact of the segmentation, in order, with the output frames it is held over or the
@@ -66,9 +70,12 @@ struct LockedContact {
 // only the legs' tracks are re-aligned afterwards), holding the contacts of `locked`. For a
 // `loop` (the output's first and last frames show the same instant of the
 // cycle; Segmentation::loops) the holds wrap round the seam, so both ends are held alike and the
-// output's seam is the source's.
+// output's seam is the source's. `loop_shift` is the stride's shift at the last frame: a hold
+// reaching round the seam is planted that much nearer (or further) along, where the cycle's
+// other end has the footprint.
 void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
               const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
-              const std::vector<LockedContact>& locked, int blend_frames, bool loop);
+              const std::vector<LockedContact>& locked, int blend_frames, bool loop,
+              const glm::vec3& loop_shift = glm::vec3(0.0F));
 
 } // namespace emotionize

@@ -22,22 +22,22 @@ struct JointPlan {
 };
 
 std::vector<JointPlan> planOffsets(const Clip& clip, const HumanoidMapping& mapping,
-                                   const PostureSettings& settings, std::vector<OffsetKey>& keys,
+                                   const std::vector<OffsetGroup>& groups,
+                                   std::vector<OffsetKey>& keys,
                                    std::vector<std::vector<int>>& groupJoints) {
   std::vector<JointPlan> plan(static_cast<size_t>(clip.jointCount()));
   keys.clear();
-  groupJoints.assign(kPostureGroupCount, {});
-  for (int g = 0; g < kPostureGroupCount; ++g) {
-    const auto group = static_cast<PostureGroup>(g);
+  groupJoints.assign(groups.size(), {});
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
     std::vector<Role> mapped;
-    for (const Role role : postureGroupRoles(group)) {
+    for (const Role role : groups[g].roles) {
       const int joint = mapping.joint(role);
       if (joint >= 0 && joint < clip.jointCount()) {
         mapped.push_back(role);
         groupJoints[g].push_back(joint);
       }
     }
-    if (settings.groups[g].isIdentity() || mapped.empty()) {
+    if (groups[g].offset.isIdentity() || mapped.empty()) {
       continue;
     }
     // Side groups (shoulders, upper arms) apply the whole offset to each side; chains spread it.
@@ -62,11 +62,11 @@ bool inGroup(const std::vector<int>& joints, int joint) {
 // For each joint directly below a compensating group: the group's nearest ancestor outside the
 // group, whose change the joint follows instead of the group's; -2 when not compensated (-1
 // is a valid answer: the group starts at a root).
-std::vector<int> compensationAnchors(const Clip& clip, const PostureSettings& settings,
+std::vector<int> compensationAnchors(const Clip& clip, const std::vector<OffsetGroup>& groups,
                                      const std::vector<std::vector<int>>& groupJoints) {
   std::vector<int> anchor(static_cast<size_t>(clip.jointCount()), -2);
-  for (int g = 0; g < kPostureGroupCount; ++g) {
-    const PostureOffset& offset = settings.groups[g];
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const PostureOffset& offset = groups[g].offset;
     if (offset.isIdentity() || !offset.compensate_children) {
       continue;
     }
@@ -129,15 +129,24 @@ glm::quat postureRotation(const PostureOffset& offset, Side side, const glm::vec
 }
 
 void applyPosture(Clip& clip, const HumanoidMapping& mapping, const PostureSettings& settings) {
-  const bool identity = std::all_of(settings.groups.begin(), settings.groups.end(),
-                                    [](const PostureOffset& o) { return o.isIdentity(); });
+  std::vector<OffsetGroup> groups;
+  for (int g = 0; g < kPostureGroupCount; ++g) {
+    groups.push_back({postureGroupRoles(static_cast<PostureGroup>(g)), settings.groups[g]});
+  }
+  applyOffsetGroups(clip, mapping, groups);
+}
+
+void applyOffsetGroups(Clip& clip, const HumanoidMapping& mapping,
+                       const std::vector<OffsetGroup>& groups) {
+  const bool identity = std::all_of(groups.begin(), groups.end(),
+                                    [](const OffsetGroup& g) { return g.offset.isIdentity(); });
   if (identity || clip.frameCount() == 0) {
     return;
   }
   std::vector<OffsetKey> keys;
   std::vector<std::vector<int>> groupJoints;
-  const std::vector<JointPlan> plan = planOffsets(clip, mapping, settings, keys, groupJoints);
-  const std::vector<int> anchor = compensationAnchors(clip, settings, groupJoints);
+  const std::vector<JointPlan> plan = planOffsets(clip, mapping, groups, keys, groupJoints);
+  const std::vector<int> anchor = compensationAnchors(clip, groups, groupJoints);
   std::vector<int> rewritten;
   for (int j = 0; j < clip.jointCount(); ++j) {
     if (!plan[j].offsets.empty() || anchor[j] != -2) {
@@ -152,7 +161,7 @@ void applyPosture(Clip& clip, const HumanoidMapping& mapping, const PostureSetti
   std::vector<glm::quat> keyRotation(keys.size());
   for (int k = 0; k < clip.frameCount(); ++k) {
     for (size_t i = 0; i < keys.size(); ++i) {
-      const glm::quat full = postureRotation(settings.groups[keys[i].group], keys[i].side,
+      const glm::quat full = postureRotation(groups[keys[i].group].offset, keys[i].side,
                                              axes[k].right, axes[k].up, axes[k].forward);
       keyRotation[i] = scaleRotationAbout(full, glm::quat(1, 0, 0, 0), keys[i].share);
     }

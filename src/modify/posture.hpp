@@ -20,6 +20,17 @@ namespace emotionize {
 
 void applyPosture(Clip& clip, const HumanoidMapping& mapping, const PostureSettings& settings);
 
+// The engine under applyPosture, for any groups of roles: each group's offset is applied as
+// above (a centre chain spread over its mapped joints, a sided group whole on each side), in
+// the order given, with its compensate_children. Other modifiers (trunk flexion, shoulders,
+// arm carriage) offset their own groups through it.
+struct OffsetGroup {
+  std::vector<Role> roles;
+  PostureOffset offset;
+};
+void applyOffsetGroups(Clip& clip, const HumanoidMapping& mapping,
+                       const std::vector<OffsetGroup>& groups);
+
 // The model-space rotation of one group's offset on a joint of `side`, for character axes
 // (right, up, forward).
 [[nodiscard]] glm::quat postureRotation(const PostureOffset& offset, Side side,

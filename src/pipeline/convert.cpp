@@ -23,16 +23,14 @@ namespace {
 namespace fs = std::filesystem;
 
 Result<Domain> parseDomain(const std::string& name, const std::string& flag) {
-  if (name == "speed") {
-    return Domain::speed;
+  std::string names;
+  for (const Domain domain : kAllDomains) {
+    if (name == domainName(domain)) {
+      return domain;
+    }
+    names += (names.empty() ? "" : ", ") + std::string(domainName(domain));
   }
-  if (name == "range") {
-    return Domain::range;
-  }
-  if (name == "posture") {
-    return Domain::posture;
-  }
-  return Error{flag, "unknown modifier '" + name + "' (expected speed, range or posture)"};
+  return Error{flag, "unknown modifier '" + name + "' (expected one of " + names + ")"};
 }
 
 Status chooseDomains(const ConvertOptions& options, ChainOptions& chain) {
@@ -88,6 +86,7 @@ Status checkScalars(const ConvertOptions& options, ConvertPlan& plan) {
                  "expected a number in [0, 2], got " + std::to_string(options.intensity)};
   }
   plan.chain.intensity = options.intensity;
+  plan.chain.keep_path = options.keep_path;
   if (options.jobs < 0) {
     return Error{"--jobs", "expected a positive number of jobs (or 0 for one per core), got " +
                                std::to_string(options.jobs)};

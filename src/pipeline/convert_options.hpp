@@ -31,6 +31,7 @@ struct ConvertOptions {
   std::string map_file;            // role -> joint JSON
   std::string character_file;      // mapping + per-animation settings
   bool constraints = true;         // foot contacts and effector targets
+  bool keep_path = false;          // the stride keeps the source's root path and footprints
   bool quality_errors = false;     // a motion-quality breach fails the input (else a warning)
   int jobs = 0;                    // 0 = number of cores
   std::string shard;               // "K/N", empty = everything

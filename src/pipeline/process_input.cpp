@@ -97,7 +97,9 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
   std::vector<Clip> clips;
   for (std::size_t a = 0; a < work.size(); ++a) {
     const PreparedClip& prepared = work[a].prepared;
-    Result<EmotionResult> result = applyEmotion(prepared, emotion.profile, plan.chain);
+    ChainOptions chain = plan.chain;
+    chain.keep_path = chain.keep_path || work[a].settings.keep_path.value_or(false);
+    Result<EmotionResult> result = applyEmotion(prepared, emotion.profile, chain);
     if (!result) {
       return Error{result.error().where, "emotion '" + emotion.name + "': " + result.error().what};
     }
@@ -105,9 +107,9 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
     ReportEmotion entry{
         emotion.name, output.filename().string(), names[a], std::move(result->summary), {}, {}};
     if (plan.constraints) {
-      entry.constraints =
-          applyConstraints(result->clip, prepared.clip(), result->warp, prepared.mapping(),
-                           prepared.segmentation(), work[a].settings.effector_targets);
+      entry.constraints = applyConstraints(result->clip, prepared.clip(), result->warp,
+                                           prepared.mapping(), prepared.segmentation(),
+                                           work[a].settings.effector_targets, result->stride);
     }
     Result<MotionQuality> quality = checkQuality(
         *result, prepared, output.string() + ": " + prepared.clip().name, plan.quality_errors);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "pipeline/quality_json.hpp"
+#include "segment/action_class.hpp"
 #include "segment/segmentation_json.hpp"
 
 namespace emotionize {
@@ -144,7 +145,11 @@ ordered_json emotionToJson(const std::string& output, const std::string& animati
   json["animation"] = animation;
   json["profile"] = {{"name", summary.profile_name},
                      {"file", summary.profile_file},
-                     {"source", summary.profile_source}};
+                     {"source", summary.profile_source},
+                     {"action_class", actionClassName(summary.action_class)},
+                     {"section", summary.section_applied
+                                     ? ordered_json(actionClassName(summary.action_class))
+                                     : ordered_json(nullptr)}};
   json["intensity"] = summary.intensity;
   ordered_json domains = ordered_json::array();
   for (const Domain d : summary.domains) {

@@ -30,6 +30,15 @@ struct FootContact {
   int end_frame = 0;
 };
 
+// Locomotion or gesture, and the numbers that decided it (segment/action_class.hpp).
+enum class ActionClass { locomotion, gesture };
+
+struct ActionClassification {
+  ActionClass action = ActionClass::gesture;
+  float travel_m = 0.0F;        // the hips' largest horizontal distance from their start
+  int contact_alternations = 0; // side changes between consecutive foot contacts
+};
+
 struct Segmentation {
   Role main_effector = Role::rightHand;
   int main_effector_joint = -1; // the skeleton joint playing main_effector, -1 when unmapped
@@ -40,6 +49,7 @@ struct Segmentation {
   // wraps its pivots and factors round the seam and scales the loop closed, the warp's rate is
   // equal at both ends, the foot lock holds both ends alike).
   bool loops = false;
+  ActionClassification action;
 };
 
 // Whether the periods tile a clip of `frameCount` frames as described above; the error names

@@ -1,5 +1,7 @@
 #include "segment/segmentation_json.hpp"
 
+#include "segment/action_class.hpp"
+
 namespace emotionize {
 
 std::string_view periodCategoryName(PeriodCategory category) {
@@ -57,6 +59,11 @@ nlohmann::ordered_json segmentationToJson(const Segmentation& segmentation, cons
   out["main_effector"] = std::move(effector);
   out["periods"] = std::move(periods);
   out["foot_contacts"] = std::move(contacts);
+  ordered_json action = ordered_json::object();
+  action["class"] = actionClassName(segmentation.action.action);
+  action["travel_m"] = static_cast<double>(segmentation.action.travel_m);
+  action["contact_alternations"] = segmentation.action.contact_alternations;
+  out["action"] = std::move(action);
   return out;
 }
 

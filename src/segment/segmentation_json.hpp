@@ -4,6 +4,7 @@
 //   "periods": [{"start_frame", "end_frame", "start_s", "end_s", "category",
 //                "peak_speed_mps", "path_length_m"}, ...]
 //   "foot_contacts": [{"side", "start_frame", "end_frame", "start_s", "end_s"}, ...]
+//   "action": {"class": "locomotion" | "gesture", "travel_m", "contact_alternations"}
 // Frames index the source clip; times are in the clip's own time base (clip.timeOf), seconds.
 
 #include <string_view>

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapping/vertical_axis.hpp"
+#include "segment/action_class.hpp"
 #include "segment/effector_signals.hpp"
 #include "segment/foot_contacts.hpp"
 #include "segment/loop.hpp"
@@ -100,6 +102,9 @@ Segmentation segmentClip(const Clip& clip, const HumanoidMapping& mapping,
   result.periods = periodsFromBoundaries(boundaries, motion, thresholds);
   result.contacts =
       findFootContacts(tracks, mapping, clip.fps, contactThresholds(height, clip.fps));
+  const int hips = mapping.joint(Role::hips);
+  result.action = classifyAction(hips >= 0 ? tracks.track(hips) : std::vector<glm::vec3>{},
+                                 result.contacts, verticalAxis(mapping.frame.up), height);
   return result;
 }
 

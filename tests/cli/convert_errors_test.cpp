@@ -65,10 +65,10 @@ TEST_F(ConvertErrorsTest, IntensityOutOfRange) {
 }
 
 TEST_F(ConvertErrorsTest, UnknownModifier) {
-  expectUsageError("--only speed,tempo",
-                   "error: --only: unknown modifier 'tempo' (expected speed, range or posture)");
-  expectUsageError("--skip postur",
-                   "error: --skip: unknown modifier 'postur' (expected speed, range or posture)");
+  expectUsageError("--only speed,tempo", "error: --only: unknown modifier 'tempo' (expected one of "
+                                         "range, posture, trunk, shoulders, arms, stride, speed)");
+  expectUsageError("--skip postur", "error: --skip: unknown modifier 'postur' (expected one of "
+                                    "range, posture, trunk, shoulders, arms, stride, speed)");
 }
 
 TEST_F(ConvertErrorsTest, OnlyAndSkipExcludeEachOther) {

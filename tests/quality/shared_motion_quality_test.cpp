@@ -113,7 +113,8 @@ TEST_P(SharedMotionQuality, EveryEmotionHoldsTheLimits) {
       options.intensity = intensity;
       Result<EmotionResult> result = applyEmotion(*input, *profile, options);
       ASSERT_TRUE(result.ok()) << result.error().message();
-      (void)applyConstraints(result->clip, *clip, result->warp, *mapping, segmentation, {});
+      (void)applyConstraints(result->clip, *clip, result->warp, *mapping, segmentation, {},
+                             result->stride);
       const MotionQuality quality =
           measureMotionQuality(*clip, result->clip, result->warp, *mapping, segmentation);
       for (const QualityBreach& breach : qualityBreaches(quality)) {
