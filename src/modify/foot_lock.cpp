@@ -276,7 +276,8 @@ std::vector<LockedContact> planContacts(const Segmentation& segmentation,
 
 void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
               const HumanoidMapping& mapping, const std::vector<LegChain>& legs,
-              const std::vector<LockedContact>& locked, int blend_frames, bool loop) {
+              const std::vector<LockedContact>& locked, int blend_frames, bool loop,
+              const glm::vec3& loop_shift) {
   const glm::vec3 up = verticalAxis(mapping.frame.up);
   const int hips = mapping.joint(Role::hips);
   const std::vector<Floors> floors = sourceFloors(source, warped, legs, up);
@@ -296,22 +297,29 @@ void lockFeet(Clip& output, const Clip& source, const WarpedSource& warped,
         weight[i] = 1.0F; // held to its foot throughout
       }
     }
+    std::vector<glm::vec3> shift(legs.size(), glm::vec3(0.0F)); // of the strongest hold
+    const auto hold = [&](int leg, float w, const glm::vec3& footprint) {
+      if (w > weight[leg]) {
+        weight[leg] = w;
+        shift[leg] = footprint;
+      }
+    };
     for (const LockedContact& c : locked) {
       if (c.leg < 0) {
         continue;
       }
-      weight[c.leg] = std::max(weight[c.leg], holdWeight(k, c.output, blend_frames));
+      hold(c.leg, holdWeight(k, c.output, blend_frames), c.footprint_shift);
       if (loop) {
         // The last output frame is the first: a hold near one end reaches round the seam.
         const int cycle = output.frameCount() - 1;
-        weight[c.leg] = std::max({weight[c.leg], holdWeight(k + cycle, c.output, blend_frames),
-                                  holdWeight(k - cycle, c.output, blend_frames)});
+        hold(c.leg, holdWeight(k + cycle, c.output, blend_frames), c.footprint_shift - loop_shift);
+        hold(c.leg, holdWeight(k - cycle, c.output, blend_frames), c.footprint_shift + loop_shift);
       }
     }
 
     std::vector<glm::vec3> targets(legs.size());
     for (size_t i = 0; i < legs.size(); ++i) {
-      targets[i] = footTarget(output.skeleton, local, warped, k, legs[i], model);
+      targets[i] = footTarget(output.skeleton, local, warped, k, legs[i], model) + shift[i];
     }
     float drop = 0.0F;
     for (size_t i = 0; i < legs.size(); ++i) {
