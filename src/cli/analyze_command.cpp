@@ -14,7 +14,9 @@
 #include "build_config.hpp"
 
 #include "analysis/pair_analysis.hpp"
+#include "analysis/perceptual_change.hpp"
 #include "analysis/profile_json.hpp"
+#include "cli/analyze_judge.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
@@ -38,6 +40,7 @@ struct AnalyzeOptions {
   std::string source_note;
   fs::path output;
   fs::path leave_one_out_table;
+  JudgeOptions judge;
 };
 
 Result<std::vector<PathPair>> collectPairs(const AnalyzeOptions& options) {
@@ -115,6 +118,34 @@ void printChanges(const PairAnalysis& analysis) {
       std::printf(" %12.3f", v);
     }
     std::printf(" %9.3f %9.3f\n", low, high);
+  }
+}
+
+// The perceptual change (analysis/perceptual_change.hpp) of each pair: as measured, and scaled.
+void printPerceptualChanges(const PairAnalysis& analysis) {
+  std::vector<FeatureVector> changes;
+  for (const TakePair& pair : analysis.pairs) {
+    const PreparedClip& n = pair.neutral.prepared;
+    const PreparedClip& e = pair.emotional.prepared;
+    changes.push_back(perceptualChange(describeMotion(n.clip(), n.mapping()),
+                                       describeMotion(e.clip(), e.mapping())));
+  }
+  std::printf("\n%-16s %-9s", "perceptual", "unit");
+  for (const TakePair& pair : analysis.pairs) {
+    std::printf(" %12.12s", pair.label.c_str());
+  }
+  std::printf("   (scaled: change / scale)\n");
+  for (const FeatureInfo& info : featureTable()) {
+    const auto f = static_cast<size_t>(info.feature);
+    std::printf("%-16s %-9.9s", std::string(info.name).c_str(), std::string(info.unit).c_str());
+    for (const FeatureVector& change : changes) {
+      std::printf(" %12.3f", change[f]);
+    }
+    std::printf("  ");
+    for (const FeatureVector& change : changes) {
+      std::printf(" %6.2f", change[f] / featureScale(info.feature));
+    }
+    std::printf("\n");
   }
 }
 
@@ -214,6 +245,9 @@ Status checkOutputs(const AnalyzeOptions& options, const std::vector<PathPair>& 
 }
 
 int runAnalyze(const AnalyzeOptions& options) {
+  if (!options.judge.set_file.empty()) {
+    return runJudge(options.judge);
+  }
   Result<std::vector<PathPair>> pairs = collectPairs(options);
   if (!pairs) {
     spdlog::error("{}", pairs.error().message());
@@ -233,6 +267,7 @@ int runAnalyze(const AnalyzeOptions& options) {
     return kExitInputFailed;
   }
   printChanges(*analysis);
+  printPerceptualChanges(*analysis);
   printProfile(*analysis);
   if (!options.leave_one_out_table.empty()) {
     Result<std::vector<HeldOut>> rows = leaveOneOut(*analysis, base);
@@ -278,6 +313,22 @@ Subcommand addAnalyzeCommand(CLI::App& app) {
   sub->add_option("--leave-one-out", options->leave_one_out_table,
                   "also convert each pair's neutral take with the profile of the other pairs and "
                   "write the share of the real change it reproduces (Markdown table)");
+  sub->add_option("--judge-set", options->judge.set_file,
+                  "judge a calibration set instead: list file of 'EMOTION NEUTRAL EMOTIONAL' "
+                  "lines; runs leave-one-content-out");
+  sub->add_option("--fit", options->judge.fit,
+                  "with --judge-set: how each emotion is calibrated, median (of per-pair fits) or "
+                  "joint (fitted over all pairs)")
+      ->check(CLI::IsMember({"median", "joint"}));
+  sub->add_option("--judge-table", options->judge.table,
+                  "with --judge-set: write the judged variants (Markdown)");
+  sub->add_option("--changes-csv", options->judge.changes_csv,
+                  "with --judge-set: write the real perceptual changes (CSV)");
+  sub->add_option("--judge-profiles", options->judge.judge_profiles,
+                  "with --judge-set: also judge these profiles (names or files) on the set")
+      ->delimiter(',');
+  sub->add_flag("--no-loco", options->judge.skip_loco,
+                "with --judge-set: skip leave-one-content-out");
   return {sub, [options]() {
             setupLogging(LogFormat::text, Verbosity::normal);
             return runAnalyze(*options);

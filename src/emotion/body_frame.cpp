@@ -1,5 +1,9 @@
 #include "emotion/body_frame.hpp"
 
+#include <cmath>
+
+#include "core/pose.hpp"
+
 namespace emotionize {
 
 glm::quat modelRotation(const Clip& clip, int frame, int joint) {
@@ -33,6 +37,27 @@ std::vector<FrameAxes> characterAxesOverTime(const Clip& clip, const HumanoidMap
     axes[k] = {turn * frame.right, frame.up, turn * frame.forward};
   }
   return axes;
+}
+
+glm::dvec2 tiltDeg(const glm::vec3& direction, const FrameAxes& axes) {
+  const double up = glm::dot(direction, axes.up);
+  return {glm::degrees(std::atan2(glm::dot(direction, axes.forward), up)),
+          glm::degrees(std::atan2(glm::dot(direction, axes.right), up))};
+}
+
+glm::vec3 headAxisLocal(const Clip& clip, int head) {
+  for (const int child : clip.skeleton.children(head)) {
+    const glm::vec3 offset = clip.skeleton.rest[child].translation;
+    if (glm::length(offset) > 1e-6F) {
+      return offset;
+    }
+  }
+  std::vector<Transform> rest;
+  localToModel(clip.skeleton, clip.skeleton.rest, rest);
+  const int parent = clip.skeleton.parents[head];
+  const glm::vec3 bone =
+      parent >= 0 ? rest[head].translation - rest[parent].translation : glm::vec3(0, 1, 0);
+  return glm::inverse(rest[head].rotation) * bone;
 }
 
 } // namespace emotionize

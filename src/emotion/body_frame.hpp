@@ -33,4 +33,12 @@ struct FrameAxes {
 // The part of `q` that rotates about the unit `axis` (swing-twist decomposition).
 [[nodiscard]] glm::quat twistAbout(const glm::quat& q, const glm::vec3& axis);
 
+// Pitch (positive forward) and roll (positive to the character's right) of a direction in
+// the character frame, degrees.
+[[nodiscard]] glm::dvec2 tiltDeg(const glm::vec3& direction, const FrameAxes& axes);
+
+// In the head's local space: the direction the head points along (towards its first child,
+// else continuing the bone from its parent in the rest pose).
+[[nodiscard]] glm::vec3 headAxisLocal(const Clip& clip, int head);
+
 } // namespace emotionize

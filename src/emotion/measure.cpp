@@ -43,13 +43,6 @@ void measureRange(const Clip& clip, const HumanoidMapping& mapping, const Segmen
   }
 }
 
-// Pitch and roll (degrees) of a direction in the character frame.
-glm::dvec2 tilt(const glm::vec3& direction, const FrameAxes& axes) {
-  const double up = glm::dot(direction, axes.up);
-  return {glm::degrees(std::atan2(glm::dot(direction, axes.forward), up)),
-          glm::degrees(std::atan2(glm::dot(direction, axes.right), up))};
-}
-
 // The top of the mapped spine chain (upperChest, chest, spine, else hips), or -1.
 int topSpineJoint(const HumanoidMapping& mapping) {
   for (const Role role : {Role::upperChest, Role::chest, Role::spine, Role::hips}) {
@@ -58,23 +51,6 @@ int topSpineJoint(const HumanoidMapping& mapping) {
     }
   }
   return -1;
-}
-
-// In the head's local space: the direction the head points along (towards its first child,
-// else continuing the bone from its parent in the rest pose).
-glm::vec3 headAxisLocal(const Clip& clip, int head) {
-  for (const int child : clip.skeleton.children(head)) {
-    const glm::vec3 offset = clip.skeleton.rest[child].translation;
-    if (glm::length(offset) > 1e-6F) {
-      return offset;
-    }
-  }
-  std::vector<Transform> rest;
-  localToModel(clip.skeleton, clip.skeleton.rest, rest);
-  const int parent = clip.skeleton.parents[head];
-  const glm::vec3 bone =
-      parent >= 0 ? rest[head].translation - rest[parent].translation : glm::vec3(0, 1, 0);
-  return glm::inverse(rest[head].rotation) * bone;
 }
 
 // Per period, the middle of the range the angle covers; averaged over periods. Unlike a mean
@@ -112,11 +88,11 @@ void measurePosture(const Clip& clip, const HumanoidMapping& mapping, const Segm
   std::vector<Transform> model;
   for (int k = 0; k < clip.frameCount(); ++k) {
     localToModel(clip.skeleton, framePose(clip, k), subset, model);
-    const glm::dvec2 h = tilt(model[head].rotation * headAxis, axes[k]);
+    const glm::dvec2 h = tiltDeg(model[head].rotation * headAxis, axes[k]);
     headPitch[k] = h.x;
     headRoll[k] = h.y;
     if (spineTop >= 0 && spineTop != neck) {
-      const glm::dvec2 s = tilt(model[neck].translation - model[spineTop].translation, axes[k]);
+      const glm::dvec2 s = tiltDeg(model[neck].translation - model[spineTop].translation, axes[k]);
       spinePitch[k] = s.x;
       spineRoll[k] = s.y;
     }
