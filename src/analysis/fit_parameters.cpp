@@ -22,12 +22,14 @@ struct Row {
 // off to a value the modifiers were not made for.
 constexpr Row kRows[] = {
     {"/speed/tempo_factor", ParameterKind::ratio, 0.4, 2.5},
+    {"/speed/outgoing_factor", ParameterKind::ratio, 0.5, 2.0},
+    {"/speed/hold_factor", ParameterKind::ratio, 0.5, 2.0},
     {"/speed/acceleration_sharpness", ParameterKind::signed_unit, -1.0, 1.0},
     {"/range/scale_A", ParameterKind::ratio, 0.2, 3.0},
     {"/range/scale_B", ParameterKind::ratio, 0.2, 3.0},
     {"/range/scale_C", ParameterKind::ratio, 0.2, 3.0},
     {"/posture/spine/pitch_deg", ParameterKind::angle, -30.0, 30.0},
-    {"/posture/head/pitch_deg", ParameterKind::angle, -30.0, 30.0},
+    {"/posture/head/pitch_deg", ParameterKind::angle, -45.0, 45.0},
     {"/posture/shoulders/roll_deg", ParameterKind::angle, -15.0, 15.0},
     {"/posture/upper_arms/roll_deg", ParameterKind::angle, -20.0, 20.0},
 };

@@ -32,9 +32,9 @@ struct FitPair {
 };
 
 struct JointFitOptions {
-  int max_iterations = 6;
-  double huber_delta = 2.0;      // scaled units of one pair's distance
-  double difference_step = 0.05; // in fit coordinates
+  int max_iterations = 8;
+  double huber_delta = 1.5;      // scaled units of one pair's distance
+  double difference_step = 0.1;  // in fit coordinates
   double min_improvement = 1e-3; // relative: stop when the loss falls by less
 };
 

@@ -32,6 +32,20 @@ Result<PairAnalysis> analyzePairs(const std::vector<PathPair>& paths, const Emot
   return analysis;
 }
 
+Result<JointFitResult> fitPairsJointly(const PairAnalysis& analysis,
+                                       const JointFitOptions& options) {
+  std::vector<FitPair> pairs;
+  for (const TakePair& pair : analysis.pairs) {
+    const PreparedClip& n = pair.neutral.prepared;
+    const PreparedClip& e = pair.emotional.prepared;
+    const FeatureVector neutral = describeMotion(n.clip(), n.mapping());
+    pairs.push_back(
+        {&pair.neutral, neutral,
+         scaleChange(perceptualChange(neutral, describeMotion(e.clip(), e.mapping())))});
+  }
+  return fitJointly(pairs, analysis.combined, fitParameters(), options);
+}
+
 Result<std::vector<HeldOut>> leaveOneOut(const PairAnalysis& analysis, const EmotionProfile& base) {
   if (analysis.pairs.size() < 2) {
     return Error{"", "leave-one-out needs at least two pairs"};

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/calibration.hpp"
+#include "analysis/joint_fit.hpp"
 #include "analysis/style_change.hpp"
 #include "analysis/take.hpp"
 
@@ -35,6 +36,11 @@ using PathPair = std::pair<std::filesystem::path, std::filesystem::path>; // neu
 // `base` supplies name, description and source, and the parameters that are not fitted.
 [[nodiscard]] Result<PairAnalysis> analyzePairs(const std::vector<PathPair>& paths,
                                                 const EmotionProfile& base);
+
+// The median profile refined by the joint fit over every pair (analysis/joint_fit.hpp, the
+// rows of analysis/fit_parameters.hpp), towards each pair's real perceptual change.
+[[nodiscard]] Result<JointFitResult> fitPairsJointly(const PairAnalysis& analysis,
+                                                     const JointFitOptions& options = {});
 
 struct HeldOut {
   std::string label;

@@ -92,9 +92,9 @@ std::string provenance(const AnalyzeOptions& options, const std::vector<PathPair
     clips += (clips.empty() ? "" : ", ") + neutral.filename().string() + " -> " +
              emotional.filename().string();
   }
-  std::string text = "Calibrated by emotionize " + std::string(build::kVersion) +
-                     " analyze (median over " + std::to_string(pairs.size()) + " pairs): " + clips +
-                     ".";
+  std::string text = "Calibrated by emotionize " + std::string(build::kVersion) + " analyze (" +
+                     (options.judge.fit == "joint" ? "joint fit" : "median") + " over " +
+                     std::to_string(pairs.size()) + " pairs): " + clips + ".";
   if (!options.source_note.empty()) {
     text += " " + options.source_note;
   }
@@ -175,6 +175,21 @@ void printProfile(const PairAnalysis& analysis) {
     for (const std::string& path : fit.at_limit) {
       spdlog::warn("{}: {} is at the limit of its range", analysis.pairs[i].label, path);
     }
+  }
+}
+
+void printJointFit(const PairAnalysis& analysis, const JointFitResult& joint) {
+  std::printf("\njoint fit: loss %.3f -> %.3f in %d iterations (%d chain runs); scaled distance "
+              "per pair:",
+              joint.start_loss, joint.loss, joint.iterations, joint.evaluations);
+  for (size_t i = 0; i < analysis.pairs.size(); ++i) {
+    std::printf(" %s %.2f", analysis.pairs[i].label.c_str(), joint.pair_distance[i]);
+  }
+  std::printf("\n%-34s %9s %9s\n", "parameter", "median", "joint");
+  for (const FitParameter& parameter : fitParameters()) {
+    std::printf("%-34s %9.3f %9.3f\n", parameter.path.c_str(),
+                parameterValue(parameter, analysis.combined),
+                parameterValue(parameter, joint.profile));
   }
 }
 
@@ -269,6 +284,16 @@ int runAnalyze(const AnalyzeOptions& options) {
   printChanges(*analysis);
   printPerceptualChanges(*analysis);
   printProfile(*analysis);
+  EmotionProfile fitted = analysis->combined;
+  if (options.judge.fit == "joint") {
+    Result<JointFitResult> joint = fitPairsJointly(*analysis);
+    if (!joint) {
+      spdlog::error("{}", joint.error().message());
+      return kExitInputFailed;
+    }
+    printJointFit(*analysis, *joint);
+    fitted = joint->profile;
+  }
   if (!options.leave_one_out_table.empty()) {
     Result<std::vector<HeldOut>> rows = leaveOneOut(*analysis, base);
     if (!rows) {
@@ -283,7 +308,7 @@ int runAnalyze(const AnalyzeOptions& options) {
     }
   }
   if (!options.output.empty()) {
-    if (Status written = writeText(options.output, formatProfile(analysis->combined)); !written) {
+    if (Status written = writeText(options.output, formatProfile(fitted)); !written) {
       spdlog::error("{}", written.error().message());
       return kExitOutputFailed;
     }
@@ -317,8 +342,8 @@ Subcommand addAnalyzeCommand(CLI::App& app) {
                   "judge a calibration set instead: list file of 'EMOTION NEUTRAL EMOTIONAL' "
                   "lines; runs leave-one-content-out");
   sub->add_option("--fit", options->judge.fit,
-                  "with --judge-set: how each emotion is calibrated, median (of per-pair fits) or "
-                  "joint (fitted over all pairs)")
+                  "how each emotion is calibrated: median (of per-pair fits) or joint (the median "
+                  "refined by a fit over all pairs; the default)")
       ->check(CLI::IsMember({"median", "joint"}));
   sub->add_option("--judge-table", options->judge.table,
                   "with --judge-set: write the judged variants (Markdown)");
