@@ -66,7 +66,7 @@ emotionize_module(analysis io modify)
 emotionize_module(preview io modify)
 target_link_libraries(emotionize_preview PUBLIC PkgConfig::CAIRO)
 include(cmake/preview_assets.cmake)
-emotionize_module(pipeline io modify quality preview)
+emotionize_module(pipeline io modify quality preview analysis)
 target_link_libraries(emotionize_pipeline PUBLIC spdlog::spdlog)
 
 add_executable(emotionize src/cli/main.cpp)

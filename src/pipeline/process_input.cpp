@@ -115,6 +115,8 @@ Result<std::vector<Clip>> applyToAll(const std::vector<AnimationWork>& work,
       return quality.error();
     }
     entry.quality = std::move(quality.value());
+    entry.perceptual = perceptualChange(describeMotion(prepared.clip(), prepared.mapping()),
+                                        describeMotion(result->clip, prepared.mapping()));
     if (previewed == a) {
       previews.push_back({emotion.name,
                           result->clip,

@@ -74,8 +74,9 @@ ordered_json buildReport(const std::filesystem::path& input, const ordered_json&
     }
     ordered_json emotions = ordered_json::object();
     for (const ReportEmotion& emotion : animation.emotions) {
-      emotions[emotion.name] = emotionToJson(emotion.output, emotion.animation, emotion.summary,
-                                             emotion.constraints, emotion.quality);
+      emotions[emotion.name] =
+          emotionToJson(emotion.output, emotion.animation, emotion.summary, emotion.constraints,
+                        emotion.quality, emotion.perceptual);
     }
     entry["emotions"] = std::move(emotions);
     list.push_back(std::move(entry));

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/perceptual_change.hpp"
 #include "core/clip.hpp"
 #include "modify/chain.hpp"
 #include "modify/constraints.hpp"
@@ -42,6 +43,7 @@ struct ReportEmotion {
   EmotionSummary summary;
   std::optional<ConstraintResult> constraints; // unset when the pass was not asked for
   std::optional<MotionQuality> quality;        // quality/motion_quality.hpp
+  FeatureVector perceptual{}; // source -> written output (analysis/perceptual_change.hpp)
 };
 
 struct ReportAnimation {

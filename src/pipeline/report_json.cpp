@@ -138,7 +138,8 @@ ordered_json constraintsToJson(const ConstraintResult& result) {
 ordered_json emotionToJson(const std::string& output, const std::string& animation,
                            const EmotionSummary& summary,
                            const std::optional<ConstraintResult>& constraints,
-                           const std::optional<MotionQuality>& quality) {
+                           const std::optional<MotionQuality>& quality,
+                           const FeatureVector& perceptual) {
   ordered_json json;
   json["output"] = output;
   json["animation"] = animation;
@@ -161,6 +162,18 @@ ordered_json emotionToJson(const std::string& output, const std::string& animati
   }
   if (quality) {
     json["quality"] = qualityToJson(*quality);
+  }
+  json["perceptual"] = perceptualToJson(perceptual);
+  return json;
+}
+
+ordered_json perceptualToJson(const FeatureVector& change) {
+  const FeatureVector scaled = scaleChange(change);
+  ordered_json json = ordered_json::object();
+  for (const FeatureInfo& info : featureTable()) {
+    const auto f = static_cast<size_t>(info.feature);
+    json[std::string(info.name)] = {{"change", roundTo(change[f], 4)},
+                                    {"scaled", roundTo(scaled[f], 3)}};
   }
   return json;
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/perceptual_change.hpp"
 #include "emotion/measure.hpp"
 #include "modify/chain.hpp"
 #include "modify/constraints.hpp"
@@ -20,11 +21,15 @@ namespace emotionize {
 // variant's animation name in it), then profile,
 // intensity, domains, fps and duration before/after, periods, measured, and constraints when
 // the pass ran (`constraints` is unset with --no-constraints), then quality when measured
-// (pipeline/quality_json.hpp).
+// (pipeline/quality_json.hpp), then perceptual (perceptualToJson).
 [[nodiscard]] nlohmann::ordered_json
 emotionToJson(const std::string& output, const std::string& animation,
               const EmotionSummary& summary, const std::optional<ConstraintResult>& constraints,
-              const std::optional<MotionQuality>& quality);
+              const std::optional<MotionQuality>& quality, const FeatureVector& perceptual);
+
+// "perceptual": per feature of analysis/perceptual_change.hpp, {change, scaled}: the source ->
+// output change in the feature's unit and divided by the feature's scale.
+[[nodiscard]] nlohmann::ordered_json perceptualToJson(const FeatureVector& change);
 
 // "measured": {tempo, range, posture}: before, after and their ratio (tempo, range; null over
 // a zero) or difference (posture angles).

@@ -29,7 +29,8 @@ TEST(ReportJson, RoundsEachQuantityToItsDecimals) {
   EmotionSummary summary;
   summary.duration_before_s = 1.234567;
   summary.periods.push_back({PeriodCategory::outgoing, 0.0, 0.123456, 0.0, 0.0, std::nullopt});
-  const auto json = emotionToJson("walk.sad.glb", "walk_sad", summary, std::nullopt, std::nullopt);
+  const auto json = emotionToJson("walk.sad.glb", "walk_sad", summary, std::nullopt, std::nullopt,
+                                  FeatureVector{});
   EXPECT_DOUBLE_EQ(json["duration_s"]["before"].get<double>(), 1.2346);
   EXPECT_DOUBLE_EQ(json["periods"][0]["source_end_s"].get<double>(), 0.1235);
   EXPECT_TRUE(json["periods"][0]["time_factor"].is_null()) << "no output length";
@@ -55,6 +56,25 @@ TEST(ReportJson, RoundsEachQuantityToItsDecimals) {
   const auto skippedPass = constraintsToJson(constraints);
   EXPECT_EQ(skippedPass.size(), 2U) << skippedPass.dump();
   EXPECT_EQ(skippedPass["skipped"], "the clip has no frames");
+}
+
+} // namespace
+} // namespace emotionize
+
+namespace emotionize {
+namespace {
+
+TEST(ReportJson, PerceptualGivesEveryFeatureItsChangeAndScaledChange) {
+  FeatureVector change{};
+  change[static_cast<size_t>(Feature::head_pitch)] = 2.0 * featureScale(Feature::head_pitch);
+  const auto json = perceptualToJson(change);
+  ASSERT_EQ(json.size(), static_cast<size_t>(kFeatureCount));
+  EXPECT_NEAR(json["head_pitch"]["scaled"].get<double>(), 2.0, 1e-3);
+  EXPECT_NEAR(json["head_pitch"]["change"].get<double>(), change[4], 1e-4);
+  EXPECT_EQ(json["tempo"]["change"].get<double>(), 0.0);
+  const auto entry =
+      emotionToJson("w.glb", "w_sad", EmotionSummary{}, std::nullopt, std::nullopt, change);
+  EXPECT_EQ(entry["perceptual"], json);
 }
 
 } // namespace
