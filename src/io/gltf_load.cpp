@@ -49,6 +49,10 @@ std::string keepFilePath(const std::string& file, void* /*user*/) {
 // working directory) then fails with a message that says why.
 bool fencedReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file,
                          void* user) {
+  if (static_cast<const Fence*>(user)->folder.empty()) {
+    *err = "a glTF held in memory has no folder to read files from (use data: URIs or a .glb)";
+    return false;
+  }
   if (!inside(*static_cast<const Fence*>(user), file)) {
     *err = "outside the input's folder";
     return false;
@@ -219,31 +223,21 @@ std::optional<Error> precheck(std::span<const unsigned char> bytes, bool binary,
   return checkUris(*document, file);
 }
 
-} // namespace
-
-Result<GltfDocument> loadGltfDocument(const fs::path& path) {
-  const std::string file = path.filename().string();
-  Result<FileBytes> read = readBoundedFile(path, kMaxMotionFileBytes, "a glTF file");
-  if (!read) {
-    return read.error();
-  }
-  const std::span<const unsigned char> bytes = read->bytes();
+// `folder` is the canonical folder external files may come from; empty for a document held in
+// memory, which may not name any.
+Result<GltfDocument> parseDocument(std::span<const unsigned char> bytes, const std::string& file,
+                                   bool glbExtension, const fs::path& folder) {
   // The container is what the bytes say; the extension only has to agree for .glb.
   const bool binary = hasGlbMagic(bytes);
-  if (!binary && hasGlbExtension(path)) {
+  if (!binary && glbExtension) {
     return Error{file, "not a binary glTF file: expected 'glTF' in its first 4 bytes"};
   }
   if (std::optional<Error> problem = precheck(bytes, binary, file)) {
     return *problem;
   }
 
-  std::error_code error;
   GltfDocument document;
-  Fence fence{fs::weakly_canonical(fs::absolute(path, error).parent_path(), error),
-              &document.external_files};
-  if (error) {
-    return Error{path.string(), "cannot resolve the file's folder: " + error.message()};
-  }
+  Fence fence{folder, &document.external_files};
   document.binary = binary;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageEncoded, &document.model);
@@ -272,6 +266,27 @@ Result<GltfDocument> loadGltfDocument(const fs::path& path) {
     document.warnings.push_back("tinygltf: " + oneLine(warn));
   }
   return document;
+}
+
+} // namespace
+
+Result<GltfDocument> loadGltfDocument(const fs::path& path) {
+  const std::string file = path.filename().string();
+  Result<FileBytes> read = readBoundedFile(path, kMaxMotionFileBytes, "a glTF file");
+  if (!read) {
+    return read.error();
+  }
+  std::error_code error;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(path, error).parent_path(), error);
+  if (error) {
+    return Error{path.string(), "cannot resolve the file's folder: " + error.message()};
+  }
+  return parseDocument(read->bytes(), file, hasGlbExtension(path), folder);
+}
+
+Result<GltfDocument> parseGltfDocument(std::span<const unsigned char> bytes,
+                                       const std::string& name) {
+  return parseDocument(bytes, name, hasGlbExtension(name), {});
 }
 
 } // namespace emotionize

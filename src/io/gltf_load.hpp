@@ -15,6 +15,7 @@
 //   naming the file; its warnings are returned for the caller's notes.
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,11 @@ struct GltfDocument {
 
 // Errors use the file's name as their location. A file named .glb must be a .glb container.
 [[nodiscard]] Result<GltfDocument> loadGltfDocument(const std::filesystem::path& path);
+
+// The same for a .gltf or .glb held in memory (`name` locates errors; a name ending in .glb must
+// be a .glb container). It may not name external files: every buffer and image must be a data:
+// URI or the GLB's binary chunk.
+[[nodiscard]] Result<GltfDocument> parseGltfDocument(std::span<const unsigned char> bytes,
+                                                     const std::string& name);
 
 } // namespace emotionize

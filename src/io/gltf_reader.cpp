@@ -198,9 +198,11 @@ Result<AnimationClip> readAnimation(const GltfSource& source, const Skeleton& sk
 
 } // namespace
 
-Result<MotionFile> readGltf(const std::filesystem::path& path) {
+namespace {
+
+Result<MotionFile> motionFromDocument(Result<GltfDocument> document,
+                                      const std::filesystem::path& path) {
   const std::string file = path.filename().string();
-  Result<GltfDocument> document = loadGltfDocument(path);
   if (!document) {
     return document.error();
   }
@@ -238,6 +240,16 @@ Result<MotionFile> readGltf(const std::filesystem::path& path) {
   }
   out.gltf = std::move(source);
   return out;
+}
+
+} // namespace
+
+Result<MotionFile> readGltf(const std::filesystem::path& path) {
+  return motionFromDocument(loadGltfDocument(path), path);
+}
+
+Result<MotionFile> parseGltf(std::span<const unsigned char> bytes, const std::string& name) {
+  return motionFromDocument(parseGltfDocument(bytes, name), name);
 }
 
 } // namespace emotionize

@@ -24,6 +24,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <span>
+#include <string>
 
 #include "core/result.hpp"
 #include "io/motion_file.hpp"
@@ -33,5 +35,10 @@ namespace emotionize {
 inline constexpr std::size_t kMaxGltfTransforms = std::size_t{1} << 24;
 
 [[nodiscard]] Result<MotionFile> readGltf(const std::filesystem::path& path);
+
+// A .gltf or .glb held in memory, named `name` (io/gltf_load.hpp parseGltfDocument): its
+// MotionFile::path is `name`.
+[[nodiscard]] Result<MotionFile> parseGltf(std::span<const unsigned char> bytes,
+                                           const std::string& name);
 
 } // namespace emotionize
