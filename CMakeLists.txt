@@ -14,6 +14,11 @@ option(EMOTIONIZE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(EMOTIONIZE_TESTS "Build the test suite" ON)
 option(EMOTIONIZE_BENCH "Build the benchmarks" ON)
 option(EMOTIONIZE_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(BUILD_SHARED_LIBS "Build libemotionize as a shared library (default: static)" OFF)
+# The modules' objects go into libemotionize too, so they must be position independent for a
+# shared one.
+set(CMAKE_POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+include(GNUInstallDirs)
 
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -51,6 +56,13 @@ target_link_libraries(emotionize_core PUBLIC glm::glm)
 # need them (not compile definitions on every file, which a new checkout path would rebuild).
 configure_file(cmake/build_config.hpp.in "${PROJECT_BINARY_DIR}/generated/build_config.hpp" @ONLY)
 target_include_directories(emotionize_core PUBLIC "${PROJECT_BINARY_DIR}/generated")
+# The public API's headers (include/emotionize/, plus the generated version.hpp): Result and
+# Error are the public ones (core/result.hpp includes them).
+configure_file(cmake/version.hpp.in
+  "${PROJECT_BINARY_DIR}/generated-public/emotionize/version.hpp" @ONLY)
+target_include_directories(emotionize_core PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated-public>")
 emotionize_module(io core)
 target_link_libraries(emotionize_io PUBLIC TinyGLTF::TinyGLTF spdlog::spdlog assimp::assimp)
 target_link_libraries(emotionize_io PRIVATE nlohmann_json::nlohmann_json)
@@ -69,13 +81,27 @@ include(cmake/preview_assets.cmake)
 emotionize_module(pipeline io modify quality preview)
 target_link_libraries(emotionize_pipeline PUBLIC spdlog::spdlog)
 
+# The public API (include/emotionize/) over the modules, and libemotionize: every module's
+# objects in one library, the one thing the executable, the examples and other programs link.
+emotionize_module(api pipeline analysis)
+include(cmake/library.cmake)
+
+# The executable sees the public headers and its own folder only (cli/, as "cli/file.hpp").
 add_executable(emotionize src/cli/main.cpp)
 file(GLOB EMOTIONIZE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM EMOTIONIZE_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp")
 target_sources(emotionize PRIVATE ${EMOTIONIZE_CLI_SOURCES})
-target_include_directories(emotionize PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src") # cli/, the top
-target_link_libraries(emotionize PRIVATE emotionize_pipeline emotionize_analysis CLI11::CLI11
-  spdlog::spdlog)
+file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/include-surface/cli")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/src/cli" "${PROJECT_BINARY_DIR}/include-surface/cli/cli"
+  SYMBOLIC)
+target_include_directories(emotionize PRIVATE "${PROJECT_BINARY_DIR}/include-surface/cli")
+target_link_libraries(emotionize PRIVATE emotionize::emotionize CLI11::CLI11 spdlog::spdlog)
+# The commands not yet rebuilt on the API (scripts/check-layering lists them) still include the
+# modules' headers. libemotionize comes first on the link line and holds every module's
+# objects, so nothing is taken from the modules' own archives twice.
+target_link_libraries(emotionize PRIVATE emotionize_pipeline emotionize_analysis)
+
+include(cmake/install.cmake)
 
 # Prints emotions/REFERENCE.md (every emotion profile key) from the profile schema.
 add_executable(emotionize-profile-reference src/emotion/reference_tool/main.cpp)

@@ -8,6 +8,7 @@
 function(emotionize_module name)
   file(GLOB sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cpp")
   add_library(emotionize_${name} STATIC ${sources})
+  set_property(GLOBAL APPEND PROPERTY EMOTIONIZE_MODULES ${name}) # cmake/library.cmake
   set(surface "${PROJECT_BINARY_DIR}/include-surface/${name}")
   file(MAKE_DIRECTORY "${surface}")
   file(CREATE_LINK "${PROJECT_SOURCE_DIR}/src/${name}" "${surface}/${name}" SYMBOLIC)

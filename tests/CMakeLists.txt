@@ -27,7 +27,14 @@ foreach(source IN LISTS test_sources)
   add_executable(${test_name} "${source}")
   target_include_directories(${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
     "${CMAKE_CURRENT_BINARY_DIR}/generated")
-  target_link_libraries(${test_name} PRIVATE emotionize_${module} emotionize_io GTest::gtest_main)
+  if(module STREQUAL "api")
+    # The public API's tests see its headers only, as a program linking libemotionize does.
+    target_link_libraries(${test_name} PRIVATE emotionize::emotionize nlohmann_json::nlohmann_json
+      GTest::gtest_main)
+  else()
+    target_link_libraries(${test_name} PRIVATE emotionize_${module} emotionize_io
+      GTest::gtest_main)
+  endif()
   if(drives_executable)
     add_dependencies(${test_name} emotionize)
   endif()
@@ -52,3 +59,30 @@ foreach(class IN ITEMS numbers exceptions nesting files overwrite environment ta
             "$<TARGET_FILE:emotionize>" "${PROJECT_SOURCE_DIR}" ${class})
   set_tests_properties(hostile.${class} PROPERTIES LABELS cli TIMEOUT 600)
 endforeach()
+
+# Every public header compiles on its own (and twice in one file): one source per header,
+# including nothing else, built with the public include folders only.
+file(GLOB public_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/emotionize/*.hpp")
+list(APPEND public_headers "${PROJECT_BINARY_DIR}/generated-public/emotionize/version.hpp")
+set(header_sources "")
+foreach(header IN LISTS public_headers)
+  get_filename_component(header_name "${header}" NAME_WE)
+  set(header_source "${CMAKE_CURRENT_BINARY_DIR}/public_headers/${header_name}.cpp")
+  file(CONFIGURE OUTPUT "${header_source}" CONTENT
+    "#include <emotionize/${header_name}.hpp>\n#include <emotionize/${header_name}.hpp>\n")
+  list(APPEND header_sources "${header_source}")
+endforeach()
+add_library(public_header_check OBJECT ${header_sources})
+target_include_directories(public_header_check PRIVATE "${PROJECT_SOURCE_DIR}/include"
+  "${PROJECT_BINARY_DIR}/generated-public")
+
+# The installed package and the .deb (issue 19): scripts/check-install and scripts/check-deb
+# install this build into scratch folders and run from there. Not under the sanitizers: they
+# test packaging, which the sanitizer build would only repeat slowly.
+if(NOT EMOTIONIZE_SANITIZE)
+  add_test(NAME package.install
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/check-install" "${PROJECT_BINARY_DIR}")
+  add_test(NAME package.deb
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/check-deb" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(package.install package.deb PROPERTIES LABELS package TIMEOUT 900)
+endif()

@@ -1,7 +1,13 @@
 #pragma once
-// Errors are values at module boundaries. An Error says where it happened (a file with line and
-// column, a JSON path, a clip and joint) and what was expected; only main() turns it into a log
-// line and an exit code. g++ 12 in C++20 has no std::expected, so Result is a small stand-in.
+// emotionize public API: errors are values. Every function of the library that can fail returns
+// a Result<T> (a value or an Error) or a Status (nothing or an Error); no exception crosses the
+// library's boundary. An Error says where it happened (a file with line and column, a JSON path,
+// a clip and joint) and what was expected: Error::message() is the line to show a user. The
+// same types are used inside the library's modules (src/core/result.hpp), so nothing is
+// converted on the way out. g++ 12 in C++20 has no std::expected, so Result is a small stand-in.
+//
+// Accessing value() of a failed Result (or error() of a successful one) is a precondition
+// violation (asserted in debug builds).
 
 #include <cassert>
 #include <string>

@@ -21,6 +21,7 @@ std::vector<fs::path> candidateDirs() {
     dirs.push_back(executable.parent_path() / ".." / "share" / "emotionize" / "emotions");
   }
   dirs.emplace_back(build::kSourceEmotionsDir);
+  dirs.emplace_back(build::kInstalledEmotionsDir);
   return dirs;
 }
 

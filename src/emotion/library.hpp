@@ -3,8 +3,9 @@
 //
 // Lookup of a name ("sad"): <directory of the executable>/../share/emotionize/emotions/sad.json
 // (an installed tool), then build::kSourceEmotionsDir (the source tree's emotions/, from the
-// generated build_config.hpp). Anything containing a '/' or ending in ".json" is a path to a
-// profile file.
+// generated build_config.hpp), then build::kInstalledEmotionsDir (the configured install
+// prefix's, for a program linking the installed library). Anything containing a '/' or ending in
+// ".json" is a path to a profile file.
 
 #include <filesystem>
 #include <string>
