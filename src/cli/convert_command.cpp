@@ -11,18 +11,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include <emotionize/batch.hpp>
+#include <emotionize/profile.hpp>
+
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
-#include "emotion/library.hpp"
-#include "pipeline/convert.hpp"
-#include "pipeline/interrupt.hpp"
 
 namespace emotionize {
 namespace {
 
 struct ConvertCommandState {
-  ConvertOptions options;
+  api::ConvertOptions options;
   bool list_emotions = false;
   bool quiet = false;
   bool verbose = false;
@@ -30,20 +30,20 @@ struct ConvertCommandState {
 };
 
 int listEmotions() {
-  for (const ShippedEmotion& emotion : listShippedEmotions()) {
+  for (const api::ShippedProfile& emotion : api::listShippedProfiles()) {
     std::cout << emotion.name << "\t" << emotion.description << "\n";
   }
   return kExitSuccess;
 }
 
-int exitCodeFor(const ConvertOutcome& outcome) {
+int exitCodeFor(const api::ConvertOutcome& outcome) {
   if (outcome.usage_error) {
     return kExitUsage;
   }
-  if (outcome.summary.output_failed > 0) {
+  if (outcome.output_failed > 0) {
     return kExitOutputFailed;
   }
-  if (outcome.summary.input_failed > 0) {
+  if (outcome.input_failed > 0) {
     return kExitInputFailed;
   }
   return kExitSuccess;
@@ -53,7 +53,7 @@ int exitCodeFor(const ConvertOutcome& outcome) {
 
 CommandAction addConvertCommand(CLI::App& app) {
   auto state = std::make_shared<ConvertCommandState>();
-  ConvertOptions& o = state->options;
+  api::ConvertOptions& o = state->options;
   app.add_option("inputs", o.inputs,
                  "BVH/glTF/GLB files, directories (searched recursively), @list.txt, or - to "
                  "read the list from standard input");
@@ -123,22 +123,22 @@ CommandAction addConvertCommand(CLI::App& app) {
     if (state->list_emotions) {
       return listEmotions();
     }
-    if (!installInterruptHandling()) {
+    if (!api::installInterruptHandling()) {
       spdlog::warn("cannot start the interrupt handler thread; SIGINT and SIGTERM stop the run "
                    "at once");
     }
-    ProgressStyle progress = ProgressStyle::lines;
+    api::ProgressStyle progress = api::ProgressStyle::lines;
     if (verbosity == Verbosity::quiet) {
-      progress = ProgressStyle::silent;
+      progress = api::ProgressStyle::silent;
     } else if (format == LogFormat::text && verbosity == Verbosity::normal &&
                ::isatty(STDERR_FILENO) != 0) {
-      progress = ProgressStyle::live;
+      progress = api::ProgressStyle::live;
     }
-    const ConvertOutcome outcome = runConvert(state->options, std::cin, progress);
+    const api::ConvertOutcome outcome = api::convertFiles(state->options, std::cin, progress);
     if (outcome.usage_error) {
       spdlog::error("{}", outcome.usage_error->message());
     }
-    endIfInterrupted(); // an interrupted run ends by its signal, not with a code of its own
+    api::endIfInterrupted(); // an interrupted run ends by its signal, not with a code of its own
     return exitCodeFor(outcome);
   };
 }

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "build_config.hpp"
+#include <emotionize/version.hpp>
 
 #include "cli/allocator_tuning.hpp"
 #include "cli/commands.hpp"
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   CLI::App app{"emotionize: turns neutral character animation (BVH, glTF) into emotional "
                "variants (glTF) with a period/segmentation report.",
                "emotionize"};
-  app.set_version_flag("--version", std::string("emotionize ") + build::kVersion);
+  app.set_version_flag("--version", std::string("emotionize ") + api::kVersion);
   app.require_subcommand(0, 1);
 
   const CommandAction convert = addConvertCommand(app);

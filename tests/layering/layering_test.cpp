@@ -57,5 +57,21 @@ TEST_F(Layering, AnUpwardIncludeFailsNamingFileLineAndHeader) {
   EXPECT_EQ(checked.output.find("extra.cpp"), std::string::npos) << checked.output;
 }
 
+TEST_F(Layering, TheExecutableIncludesThePublicApiOnly) {
+  fs::copy_file(test::sourceDir() / "CMakeLists.txt", scratch_ / "CMakeLists.txt");
+  fs::copy(test::sourceDir() / "src", scratch_ / "src", fs::copy_options::recursive);
+  const fs::path main = scratch_ / "src/cli/main.cpp";
+  std::ofstream(main, std::ios::app) << "#include <emotionize/motion.hpp>\n"
+                                     << "#include \"cli/logging.hpp\"\n";
+  EXPECT_EQ(checkLayering(scratch_).exit_code, 0) << "the API and cli/'s own headers are fine";
+  std::ofstream(main, std::ios::app) << "#include \"io/motion_reader.hpp\"\n";
+  const test::CommandResult checked = checkLayering(scratch_);
+  EXPECT_EQ(checked.exit_code, 1) << checked.output;
+  EXPECT_NE(checked.output.find("src/cli/main.cpp:"), std::string::npos) << checked.output;
+  EXPECT_NE(checked.output.find("the executable includes \"io/motion_reader.hpp\""),
+            std::string::npos)
+      << checked.output;
+}
+
 } // namespace
 } // namespace emotionize
