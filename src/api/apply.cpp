@@ -65,8 +65,10 @@ Result<Variant> applyEmotion(const PreparedMotion& prepared, const Profile& prof
                              const ApplyOptions& options) {
   const PreparedMotion::Impl& input = detail::Access::impl(prepared);
   const EmotionProfile& emotionProfile = detail::Access::impl(profile).profile;
-  if (Status pattern = checkClipNamePattern(options.clip_name); !pattern) {
-    return pattern.error();
+  if (!options.clip_name.empty()) {
+    if (Status pattern = checkClipNamePattern(options.clip_name); !pattern) {
+      return pattern.error();
+    }
   }
   ChainOptions chain;
   chain.intensity = options.intensity;

@@ -68,8 +68,12 @@ bool fencedReadWholeFile(std::vector<unsigned char>* out, std::string* err, cons
 }
 
 // Existence by stat, without opening: tinygltf's own check opens the file, which blocks on a
-// FIFO. Reading (above) then says what the file is.
-bool fileExistsWithoutOpening(const std::string& file, void* /*user*/) {
+// FIFO. Reading (above) then says what the file is. A document held in memory has no files:
+// every one "exists", so the read says why it is refused.
+bool fileExistsWithoutOpening(const std::string& file, void* user) {
+  if (static_cast<const Fence*>(user)->folder.empty()) {
+    return true;
+  }
   struct stat info {};
   return ::stat(file.c_str(), &info) == 0;
 }
