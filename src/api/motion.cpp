@@ -1,6 +1,6 @@
 // include/emotionize/motion.hpp: the readers (io/motion_reader.hpp, io/bvh_reader.hpp,
 // io/gltf_reader.hpp), then what processInput does before mapping (pipeline/upright.hpp,
-// pipeline/dense_clip.hpp).
+// modify/dense_clip.hpp).
 
 #include <emotionize/motion.hpp>
 
@@ -11,7 +11,7 @@
 #include "io/gltf_reader.hpp"
 #include "io/motion_reader.hpp"
 #include "pipeline/animation_names.hpp"
-#include "pipeline/dense_clip.hpp"
+#include "modify/dense_clip.hpp"
 #include "pipeline/upright.hpp"
 
 namespace emotionize::api {
