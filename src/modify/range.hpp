@@ -4,12 +4,13 @@
 // uses, emotion/amplitude.hpp, at the period's centre, travelling to the neighbours' means with
 // the joint's own motion: modify/period_pivot.hpp pathPivotBlend) is scaled:
 // the deviation's angle about its own axis, shortest arc, is multiplied by the joint's factor
-// (RangeSettings::scaleFor(role)). 1 keeps the joint as it is, 0 holds the period's mean pose,
-// 2 doubles every swing. The hips' vertical position is scaled the same way about its period
-// mean height (bounce_scale), in model space along +Y (the clip's up).
-// Where the pivot travels, its travel adds to the swing; each period's factor is adjusted
+// (RangeSettings::scaleFor(role)). 1 keeps the joint as it is, 0 holds the pivot (its period's mean
+// pose at the centre), 2 doubles every swing. The hips' vertical position is scaled the same way
+// about its period mean height (bounce_scale), in model space along +Y (the clip's up). Where the
+// pivot travels, its travel adds to the swing; each period's factor is adjusted
 // (modify/period_factor.hpp) so that the period measures what scaling it about its own mean
-// throughout would: the asked factor, as the report measures it.
+// throughout would: the asked factor, as the report measures it (as near as factors in
+// [0, 2 · factor] allow: a hold between very different means keeps part of the travel).
 // Unmapped joints (fingers, props) and translations other than the hips' are untouched.
 // Rotations stay hemisphere-continuous: `clip`'s tracks must be continuous (a valid clip), as
 // only the scaled joints are re-aligned.
