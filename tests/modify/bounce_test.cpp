@@ -15,14 +15,15 @@ namespace {
 using test::aboutX;
 using test::syntheticHumanoid;
 
-// The synthetic walker with its left knee bending 25..55 degrees twice a half-swing (slack to
-// bounce with) and its left foot planted throughout.
+// The synthetic walker with its left knee bending 25..55 degrees in step with the hips' bob
+// (straightest when the hips are highest, deepest when they are lowest, so a larger bounce
+// would overstretch the leg and fold the knee) and its left foot planted throughout.
 test::SyntheticHumanoid plantedStance() {
   auto h = syntheticHumanoid();
   const int knee = h.mapping.joint(Role::leftLowerLeg);
   for (int k = 0; k < h.clip.frameCount(); ++k) {
     const float phase = 2.0F * 3.14159265F * static_cast<float>(k) / 15.0F;
-    h.clip.local(k, knee).rotation = aboutX(40.0F + 15.0F * std::cos(phase));
+    h.clip.local(k, knee).rotation = aboutX(40.0F - 15.0F * std::cos(phase));
   }
   h.segmentation.contacts.push_back({Side::left, 0, h.clip.frameCount() - 1});
   return h;
@@ -69,8 +70,9 @@ TEST(Bounce, APlantedLegIsNeitherOverstretchedNorFoldedMuchDeeperThanTheSource) 
     before.push_back(h.clip.local(k, hips).translation.y);
     after.push_back(clip.local(k, hips).translation.y);
   }
-  // Still a bounce: bounded, not removed.
-  EXPECT_GT(scalarAmplitude(after), 1.3 * scalarAmplitude(before));
+  // Still a larger bounce (the knee may fold 5 degrees deeper), but far from the asked 4x.
+  EXPECT_GT(scalarAmplitude(after), 1.1 * scalarAmplitude(before));
+  EXPECT_LT(scalarAmplitude(after), 2.0 * scalarAmplitude(before));
 }
 
 TEST(Bounce, WithoutAPlantedFootTheBounceIsTheAskedOne) {
@@ -87,6 +89,33 @@ TEST(Bounce, WithoutAPlantedFootTheBounceIsTheAskedOne) {
   for (int k = 0; k < clip.frameCount(); ++k) {
     EXPECT_NEAR(clip.local(k, hips).translation.y - mean, 4.0 * (before[k] - mean), 1e-5);
   }
+}
+
+TEST(Bounce, ALoopStaysALoopWhenOnlyItsStartIsPlanted) {
+  // The synthetic swing loops (frame 60 repeats frame 0); the left foot is planted over the
+  // first third only, so the reach bounds the start and not the end: the eased bound wraps
+  // round the seam, so both ends are bounded alike and still meet.
+  auto h = plantedStance();
+  h.segmentation.contacts = {{Side::left, 0, 20}};
+  ASSERT_TRUE(h.segmentation.loops);
+  Clip clip = h.clip;
+  scaleBounce(clip, h.mapping, h.segmentation, 4.0);
+  const int hips = h.mapping.joint(Role::hips);
+  const int last = clip.frameCount() - 1;
+  EXPECT_NEAR(clip.local(0, hips).translation.y, clip.local(last, hips).translation.y, 1e-5);
+  // The bound holds over the planted start: somewhere there the hips move less than the
+  // unbounded 4x would.
+  Clip unbounded = h.clip;
+  Segmentation free = h.segmentation;
+  free.contacts.clear();
+  scaleBounce(unbounded, h.mapping, free, 4.0);
+  double largestCut = 0.0;
+  for (int k = 0; k <= 20; ++k) {
+    const double source = h.clip.local(k, hips).translation.y;
+    largestCut = std::max(largestCut, std::abs(unbounded.local(k, hips).translation.y - source) -
+                                          std::abs(clip.local(k, hips).translation.y - source));
+  }
+  EXPECT_GT(largestCut, 1e-3);
 }
 
 TEST(Bounce, HeightIsAlongTheCharactersVerticalForAZUpClip) {
