@@ -20,7 +20,7 @@ TimeWarp buildTimeWarp(const Clip& clip, const HumanoidMapping& mapping,
     warp.source_frame.assign(static_cast<size_t>(std::max(clip.frameCount(), 0)), 0.0);
     return warp;
   }
-  std::vector<double> pace = warpPace(clip, mapping, segmentation, settings);
+  std::vector<double> pace = warpPace(clip, mapping, segmentation, settings, output_fps);
   // Output time at every source frame: the integral of the pace, linear between frames.
   std::vector<double> time(pace.size(), 0.0);
   for (int k = 0; k < last; ++k) {

@@ -36,16 +36,17 @@ std::vector<double> effectorSpeed(const Clip& clip, const HumanoidMapping& mappi
   return {speed.begin() + pad, speed.begin() + pad + frames};
 }
 
-// Keeps the log-rate's steps between neighbouring frames within what kMaxRateChange allows
-// (warp_pace.hpp): the rate r = exp(log_rate) / fps (source seconds per output second) changes
-// by dr/dt = exp(2 log_rate) / fps x (its log step per source frame) per output second. Only
-// lowers values (the lower envelope of slopes), so a step is taken by slowing down before the
-// faster side rather than by rushing the slower one: where the effector turns round at a period
-// boundary, the body is not hurried for longer. One pass each way: afterwards every frame lies
-// within the allowed rise of both neighbours.
-void limitLogRateSteps(std::vector<double>& log_rate, double fps) {
+// Keeps the log-rate's steps between neighbouring frames within what kMaxRateChange and
+// kMaxRateStep allow (warp_pace.hpp): the rate r = exp(log_rate) / fps (source seconds per output
+// second) changes by exp(2 log_rate) / (fps x output_fps) x (its log step per source frame) per
+// output frame. Only lowers values (the lower envelope of slopes), so a step is taken by slowing
+// down before the faster side rather than by rushing the slower one: where the effector turns
+// round at a period boundary, the body is not hurried for longer. One pass each way: afterwards
+// every frame lies within the allowed rise of both neighbours.
+void limitLogRateSteps(std::vector<double>& log_rate, double fps, double output_fps) {
+  const double perFrame = std::min(kMaxRateChange / output_fps, kMaxRateStep);
   const auto rise = [&](double from) {
-    const double step = kMaxRateChange * fps / std::exp(2.0 * from);
+    const double step = perFrame * fps * output_fps / std::exp(2.0 * from);
     // The rise u ends where the rate is higher: u e^(2u) <= step holds for u = step / (1 + 2 step)
     // (as 2u <= ln(1 + 2 step)), which grows with step.
     return step / (1.0 + 2.0 * step);
@@ -102,7 +103,8 @@ std::vector<double> shapingLogRate(const Clip& clip, const HumanoidMapping& mapp
 } // namespace
 
 std::vector<double> warpPace(const Clip& clip, const HumanoidMapping& mapping,
-                             const Segmentation& segmentation, const SpeedSettings& settings) {
+                             const Segmentation& segmentation, const SpeedSettings& settings,
+                             double output_fps) {
   const std::vector<Period>& periods = segmentation.periods;
   const int frames = clip.frameCount();
   const bool loop = segmentation.loops && frames > 1;
@@ -130,7 +132,7 @@ std::vector<double> warpPace(const Clip& clip, const HumanoidMapping& mapping,
       const double departure = limit * std::tanh((blended(blend[k], offset) + shaping[k]) / limit);
       logRate[k] = blended(blend[k], meanLogRate) + departure;
     }
-    limitLogRateSteps(logRate, clip.fps);
+    limitLogRateSteps(logRate, clip.fps, output_fps);
     for (int k = 0; k < frames; ++k) {
       pace[k] = std::exp(-logRate[k]);
     }

@@ -22,13 +22,13 @@
 //   where the step limit below slows it down: the warp never runs the whole body more than 1.3x
 //   faster than its period asks, however still the effector stands;
 // - the rate r (source seconds per output second) changes by at most kMaxRateChange per output
-//   second (0.18 per output frame at 30 fps): after the fades and the shaping, which in short
-//   periods (a run's 0.2 s steps) would turn faster, the log-rate is lowered where it rises too
-//   steeply from a neighbouring frame (the lower envelope of the allowed slopes), so a step is
-//   taken by slowing down beforehand, not by rushing on. Between periods m itself changes by at
-//   most 1.5 · |ln m_p - ln m_q| / (fade width in frames) in log per source frame (the
-//   smoothstep's steepest slope). A period too short to reach its asked duration within the
-//   limit keeps the duration closest to it.
+//   second and kMaxRateStep per output frame (0.18 at 30 fps and below): after the fades and the
+//   shaping, which in short periods (a run's 0.2 s steps) would turn faster, the log-rate is
+//   lowered where it rises too steeply from a neighbouring frame (the lower envelope of the allowed
+//   slopes), so a step is taken by slowing down beforehand, not by rushing on. Between periods m
+//   itself changes by at most 1.5 · |ln m_p - ln m_q| / (fade width in frames) in log per source
+//   frame (the smoothstep's steepest slope). A period too short to reach its asked duration within
+//   the limit keeps the duration closest to it.
 
 // Loops (Segmentation::loops): the last and first periods are neighbours (a fade spans the seam)
 // and the effector's speed is taken across the seam, so the rate is the same at both ends.
@@ -45,13 +45,15 @@ namespace emotionize {
 inline constexpr double kRateLimit = 1.3;
 inline constexpr double kRateFadeShare = 0.25;
 inline constexpr double kMaxRateChange = 5.4; // per output second
+inline constexpr double kMaxRateStep = 0.18;  // per output frame
 
 // Output seconds per source frame at every source frame of `clip` (frameCount() entries, all
-// > 0 and finite); `segmentation` tiles the clip, which has at least two frames. The trapezoid
+// > 0 and finite), for an output at output_fps > 0 (the step limit is per output frame);
+// `segmentation` tiles the clip, which has at least two frames. The trapezoid
 // sum over a period's frames is its asked duration (to 1e-12 relative) wherever the step limit
 // leaves it reachable.
 [[nodiscard]] std::vector<double> warpPace(const Clip& clip, const HumanoidMapping& mapping,
                                            const Segmentation& segmentation,
-                                           const SpeedSettings& settings);
+                                           const SpeedSettings& settings, double output_fps);
 
 } // namespace emotionize
