@@ -1,6 +1,7 @@
 // The player pages in a real browser: Debian's chromium, headless, started by
 // scripts/check-preview-page.mjs (playwright-core) with a new empty profile, opens each
-// {stem}.preview.html from disk. Each must reach data-state "playing" with data-clips = its
+// {stem}.preview.html from disk (the conversions' pages and one that `emotionize preview
+// REPORT.json` re-drew). Each must reach data-state "playing" with data-clips = its
 // rows, log no console error, show a 3D view that is not blank, and move (two screenshots
 // 0.8 s apart differ). Skipped with a message where chromium or playwright-core is absent, and
 // in sanitizer builds (the page is the same; the browser's minute is spent once per CI run).
@@ -57,6 +58,16 @@ TEST(PreviewBrowser, EveryPagePlaysInHeadlessChromium) {
     ASSERT_EQ(result.exit_code, 0) << result.err;
     pages += " " + quoted(scratch / (c.input.stem().string() + ".preview.html"));
   }
+  // A page `emotionize preview REPORT.json` re-draws (the walk's, in a folder of its own).
+  const fs::path redrawn = scratch / "redrawn";
+  CliResult result = runEmotionize(quoted(sourceDir() / "samples" / "walk.bvh") +
+                                       " --emotion sad,angry,happy -q -o " + quoted(redrawn),
+                                   scratch);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  result = runEmotionize("preview " + quoted(redrawn / "walk.report.json"), scratch);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  pages += " " + quoted(redrawn / "walk.preview.html");
+  const size_t pageCount = cases.size() + 1;
   const std::string command = "node " + quoted(sourceDir() / "scripts" / "check-preview-page.mjs") +
                               pages + " 2> " + quoted(scratch / "node.err");
   FILE* pipe = ::popen(command.c_str(), "r");
@@ -70,7 +81,7 @@ TEST(PreviewBrowser, EveryPagePlaysInHeadlessChromium) {
   ASSERT_EQ(status, 0) << output << readText(scratch / "node.err");
   const nlohmann::json report = nlohmann::json::parse(output, nullptr, false);
   ASSERT_TRUE(report.contains("files")) << output;
-  ASSERT_EQ(report["files"].size(), cases.size());
+  ASSERT_EQ(report["files"].size(), pageCount);
   for (const nlohmann::json& page : report["files"]) {
     const std::string path = page["path"];
     EXPECT_EQ(page["state"], "playing") << path << ": " << page["message"];

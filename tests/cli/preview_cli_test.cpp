@@ -109,6 +109,30 @@ TEST_F(PreviewCli, SharedRobotExpressiveChosenClip) {
   redrawAndCheck("RobotExpressive", "--preview-clip Walking");
 }
 
+// The README shows the sample walk's picture (made by scripts/update-preview-picture, committed)
+// and says how to open the player: the picture decodes at the size of an input and three
+// emotions, and its input row is today's drawing of the walk (a few pixels aside).
+TEST_F(PreviewCli, ReadmeShowsTheSampleWalksPictureAndHowToOpenThePlayer) {
+  const std::string readme = readText(sourceDir() / "README.md");
+  EXPECT_NE(readme.find("![Preview of samples/walk.bvh](docs/preview-walk.png)"),
+            std::string::npos);
+  EXPECT_NE(readme.find("chromium out/walk.preview.html"), std::string::npos);
+  const PngImage committed(sourceDir() / "docs" / "preview-walk.png");
+  ASSERT_TRUE(committed.ok());
+  const FilmstripLayout layout = filmstripLayout(4);
+  ASSERT_EQ(committed.width(), layout.width);
+  ASSERT_EQ(committed.height(), layout.height);
+  const CliResult result = run(quoted(sourceDir() / "samples" / "walk.bvh") +
+                               " --emotion sad,angry,happy --preview -q -o " + quoted(scratch_));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const PngImage fresh(scratch_ / "walk.preview.png");
+  ASSERT_TRUE(fresh.ok());
+  for (int c = 0; c < kMatchedMoments; ++c) {
+    EXPECT_LE(fresh.differingPixels(layout.cell(0, c), committed), 100)
+        << "column " << c << ": run scripts/update-preview-picture";
+  }
+}
+
 TEST_F(PreviewCli, UnknownClipFailsTheInputAndNamesTheAnimations) {
   EMOTIONIZE_REQUIRE_SHARED("gltf/RobotExpressive/RobotExpressive.glb");
   const CliResult result =
