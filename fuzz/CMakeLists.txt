@@ -1,4 +1,4 @@
-# libFuzzer targets for the readers of untrusted files: BVH, glTF and the JSON configuration
+# libFuzzer targets for the readers of untrusted files: BVH, glTF, FBX and the JSON configuration
 # files (emotion profile, mapping file, character file). Configure the whole project with
 # clang: CC=clang CXX=clang++ cmake -DEMOTIONIZE_FUZZ=ON .... The readers' libraries are
 # instrumented for coverage (fuzzer-no-link) and every fuzz target runs under AddressSanitizer
@@ -17,10 +17,11 @@ endforeach()
 
 set(fuzz_libraries_fuzz_bvh emotionize_io)
 set(fuzz_libraries_fuzz_gltf emotionize_io)
+set(fuzz_libraries_fuzz_fbx emotionize_io)
 set(fuzz_libraries_fuzz_profile emotionize_emotion)
 set(fuzz_libraries_fuzz_mapping emotionize_mapping)
 set(fuzz_libraries_fuzz_character emotionize_mapping)
-foreach(target IN ITEMS fuzz_bvh fuzz_gltf fuzz_profile fuzz_mapping fuzz_character)
+foreach(target IN ITEMS fuzz_bvh fuzz_gltf fuzz_fbx fuzz_profile fuzz_mapping fuzz_character)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE ${fuzz_libraries_${target}})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${EMOTIONIZE_FUZZ_FLAGS})
