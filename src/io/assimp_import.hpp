@@ -6,7 +6,9 @@
 // polygon corner), at most four bone weights per vertex, normals generated where the file has
 // none, texture coordinates flipped to glTF's top-left origin, and Assimp's own consistency
 // check of the result. FBX pivots are not preserved as extra nodes where Assimp can fold them,
-// cameras and lights are not read, and Collada nodes keep their names (not their ids).
+// cameras and lights are not read, and Collada nodes keep their names (not their ids). FBX in
+// strict mode: an object Assimp cannot read (a damaged compressed key array) fails the import
+// instead of being dropped with a log line, which would convert the file without that curve.
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -20,6 +22,7 @@ inline constexpr unsigned kAssimpImportFlags =
 
 inline void configureAssimpImporter(Assimp::Importer& importer) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_STRICT_MODE, true);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_CAMERAS, false);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_LIGHTS, false);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);

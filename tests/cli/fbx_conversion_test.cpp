@@ -368,5 +368,25 @@ TEST_F(FbxConversionTest, BrokenFbxFailsAloneInABatch) {
   EXPECT_FALSE(fs::exists(scratch_ / "out/huge_property_count.report.json"));
 }
 
+// Every file of the broken corpus (messages: tests/io/fbx_reader_test.cpp) fails on its own with
+// exit code 2 and its name in the error, and nothing is written for it.
+TEST_F(FbxConversionTest, EveryBrokenFbxFailsAndWritesNothing) {
+  int files = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(fbxData("broken"))) {
+    SCOPED_TRACE(entry.path().string());
+    const fs::path out = scratch_ / entry.path().stem();
+    const test::CliResult result =
+        run(quoted(entry.path()) + " --emotion sad,angry -o " + quoted(out));
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(
+        result.err.find("failed " + entry.path().string() + ": " + entry.path().string() + ": "),
+        std::string::npos)
+        << result.err;
+    EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
+    ++files;
+  }
+  EXPECT_GE(files, 6);
+}
+
 } // namespace
 } // namespace emotionize

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -162,6 +164,46 @@ INSTANTIATE_TEST_SUITE_P(
       std::replace(name.begin(), name.end(), '.', '_');
       return name;
     });
+
+// A compressed key or vertex array that does not inflate (found by fuzz/fuzz_fbx.cpp: five
+// shuffled bytes inside one) fails the file, where Assimp would otherwise drop the object it
+// belongs to and the file would convert without it. Made here from a Blender export: the first
+// zlib-encoded array property ('f', 'd', 'i' or 'l', encoding 1, a zlib header) gets its
+// deflate data overwritten in the middle.
+TEST(FbxReader, DamagedCompressedArrayFailsTheFile) {
+  const fs::path source = fbxData("wave_m_yup.fbx");
+  std::ifstream in(source, std::ios::binary);
+  std::vector<unsigned char> bytes(std::istreambuf_iterator<char>(in), {});
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::copy_n(bytes.begin() + static_cast<std::ptrdiff_t>(at), 4,
+                reinterpret_cast<unsigned char*>(&v));
+    return v;
+  };
+  std::size_t damaged = 0;
+  for (std::size_t i = 27; i + 14 < bytes.size() && damaged == 0; ++i) {
+    const bool arrayType = bytes[i] == 'f' || bytes[i] == 'd' || bytes[i] == 'i' || bytes[i] == 'l';
+    if (arrayType && u32(i + 5) == 1 && bytes[i + 13] == 0x78 && u32(i + 9) > 64 &&
+        i + 13 + u32(i + 9) <= bytes.size()) {
+      const std::size_t middle = i + 13 + u32(i + 9) / 2;
+      for (std::size_t b = middle; b < middle + 8; ++b) {
+        bytes[b] = static_cast<unsigned char>(bytes[b] ^ 0x5A);
+      }
+      damaged = middle;
+    }
+  }
+  ASSERT_NE(damaged, 0U) << "no compressed array in " << source;
+  const fs::path path = fs::temp_directory_path() / "emotionize-damaged-array.fbx";
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+  const Result<MotionFile> file = readMotionFile(path, ReadOptions{});
+  fs::remove(path);
+  ASSERT_FALSE(file) << "damaged at byte " << damaged;
+  EXPECT_EQ(file.error().message().rfind(path.string() + ": Assimp could not read the file: ", 0),
+            0U)
+      << file.error().message();
+}
 
 // Container checks that need no file: a record ending past the file, text that is no FBX.
 TEST(FbxContainer, RecordEndingPastTheFileIsTruncation) {
