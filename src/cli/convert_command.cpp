@@ -66,9 +66,12 @@ CommandAction addConvertCommand(CLI::App& app) {
                  "scale every parameter from the identity: 0 = unchanged, 1 = as in the "
                  "profile, 2 = exaggerated")
       ->default_val(1.0);
-  auto* only = app.add_option("--only", o.only, "run only these modifiers (speed,range,posture)")
-                   ->delimiter(',');
-  app.add_option("--skip", o.skip, "leave out these modifiers (speed,range,posture)")
+  auto* only =
+      app.add_option("--only", o.only,
+                     "run only these modifiers (range,posture,trunk,shoulders,arms,stride,speed)")
+          ->delimiter(',');
+  app.add_option("--skip", o.skip,
+                 "leave out these modifiers (range,posture,trunk,shoulders,arms,stride,speed)")
       ->delimiter(',')
       ->excludes(only);
   app.add_option("-o,--out-dir", o.out_dir,

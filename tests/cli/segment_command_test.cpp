@@ -37,11 +37,15 @@ TEST_F(SegmentCommand, WritesTheReportNextToTheInputAndPrintsTheTable) {
   EXPECT_NE(r.out.find("main effector leftFoot (Foot_L)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("outgoing"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("contact side"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("action: locomotion (hips travel 8.08 m, 12 contact alternations)"),
+            std::string::npos)
+      << r.out;
   const fs::path report = scratch_ / "walk.report.json";
   ASSERT_TRUE(fs::exists(report));
   const nlohmann::json json = nlohmann::json::parse(test::readText(report));
   EXPECT_EQ(json["schema"], "emotionize-report/1");
   EXPECT_EQ(json["animations"][0]["foot_contacts"].size(), 13U);
+  EXPECT_EQ(json["animations"][0]["action"]["class"], "locomotion");
   EXPECT_EQ(test::fileNames(scratch_), (std::vector<std::string>{"walk.bvh", "walk.report.json"}))
       << "no temporary file is left behind";
 }

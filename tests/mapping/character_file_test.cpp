@@ -65,6 +65,7 @@ TEST(CharacterFile, SettingsMergeStarAndOwnEntryFieldByField) {
   const AnimationSettings other = settingsFor(*file, "run");
   EXPECT_EQ(other.main_effector, Role::head);
   EXPECT_EQ(other.period_boundaries_s, (std::vector<double>{0.2}));
+  EXPECT_FALSE(walk.keep_path.has_value());
   const AnimationSettings none = settingsFor(CharacterFile{}, "walk");
   EXPECT_FALSE(none.main_effector.has_value());
   EXPECT_TRUE(none.period_boundaries_s.empty());
@@ -100,13 +101,23 @@ struct BadCase {
   const char* message;
 };
 
+TEST(CharacterFile, KeepPathComesFromTheOwnEntryElseStar) {
+  const Result<CharacterFile> file = parse(R"({"animations": {
+      "*": {"keep_path": true}, "run": {"keep_path": false}}})");
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  EXPECT_EQ(settingsFor(*file, "walk").keep_path, true);
+  EXPECT_EQ(settingsFor(*file, "run").keep_path, false);
+}
+
 TEST(CharacterFile, StrictErrorsNameTheJsonPath) {
   const BadCase cases[] = {
       {R"({"maping": {}})", "hero.json: /maping: unknown key; expected one of mapping, animations"},
       {R"({"mapping": {"leftHnd": "x"}})", "hero.json: /mapping/leftHnd: unknown role; expected"},
       {R"({"animations": {"Walk": {"main_efector": "rightHand"}}})",
        "hero.json: /animations/Walk/main_efector: unknown key; expected one of main_effector, "
-       "period_boundaries_s, effector_targets"},
+       "period_boundaries_s, effector_targets, keep_path"},
+      {R"({"animations": {"*": {"keep_path": "yes"}}})",
+       "hero.json: /animations/*/keep_path: expected true or false"},
       {R"({"animations": {"Walk": {"main_effector": "tail"}}})",
        "hero.json: /animations/Walk/main_effector: unknown role 'tail'"},
       {R"({"animations": {"a/b": {"period_boundaries_s": [1.0, 0.5]}}})",
