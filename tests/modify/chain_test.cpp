@@ -128,7 +128,9 @@ TEST(Chain, SummaryMeasuresWhatTheModifiersDid) {
   ASSERT_TRUE(result.ok()) << result.error().message();
   const EmotionSummary& summary = result->summary;
   EXPECT_EQ(summary.profile_name, "strong");
-  EXPECT_EQ(summary.domains, (std::vector<Domain>{Domain::range, Domain::posture, Domain::speed}));
+  EXPECT_EQ(summary.domains,
+            (std::vector<Domain>{Domain::range, Domain::posture, Domain::trunk, Domain::shoulders,
+                                 Domain::arms, Domain::stride, Domain::speed}));
   const ClipMeasurements& before = summary.measured_before;
   const ClipMeasurements& after = summary.measured_after;
   EXPECT_EQ(before.duration_s, input.measured().duration_s);

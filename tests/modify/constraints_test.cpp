@@ -417,8 +417,8 @@ TEST_P(SharedLocomotion, PlantedFeetDriftNoMoreThanInTheSource) {
     Result<EmotionResult> emotional = applyEmotion(*prepared, *profile, {});
     ASSERT_TRUE(emotional.ok()) << emotional.error().message();
     const Clip before = emotional->clip;
-    const ConstraintResult result =
-        applyConstraints(emotional->clip, source, emotional->warp, mapping, segmentation, {});
+    const ConstraintResult result = applyConstraints(emotional->clip, source, emotional->warp,
+                                                     mapping, segmentation, {}, emotional->stride);
     const Clip& output = emotional->clip;
     EXPECT_FALSE(output.validate().has_value()) << *output.validate();
     // Everything but the legs keeps its local transform; the hips joint may only drop.
@@ -455,9 +455,14 @@ TEST_P(SharedLocomotion, PlantedFeetDriftNoMoreThanInTheSource) {
                 mean.source, mean.before, mean.after, worstExcessBefore, worstExcessAfter);
     EXPECT_LE(mean.after, mean.source + 0.5) << relative << " " << emotion;
     EXPECT_LE(worstExcessAfter, 2.0) << relative << " " << emotion;
+    // The ground covered is the source's times the stride the clip's class asks for.
     ASSERT_TRUE(result.hips_path.has_value());
-    EXPECT_NEAR(result.hips_path->output, result.hips_path->source,
-                0.02 * result.hips_path->source + 0.01)
+    const double stride =
+        segmentation.action.action == ActionClass::locomotion
+            ? profileForAction(*profile, ActionClass::locomotion).acting.stride_factor
+            : 1.0;
+    EXPECT_NEAR(result.hips_path->output, stride * result.hips_path->source,
+                0.02 * stride * result.hips_path->source + 0.01)
         << relative << " " << emotion;
   }
 }

@@ -62,7 +62,8 @@ std::vector<Variant> variants(const Input& in, const std::string& name) {
       EXPECT_TRUE(input.ok()) << input.error().message();
       Result<EmotionResult> result = applyEmotion(*input, *profile, options);
       EXPECT_TRUE(result.ok()) << result.error().message();
-      applyConstraints(result->clip, in.clip, result->warp, in.mapping, in.segmentation, {});
+      applyConstraints(result->clip, in.clip, result->warp, in.mapping, in.segmentation, {},
+                       result->stride);
       out.push_back({std::move(result->clip),
                      name + " " + emotion + " x" + std::to_string(static_cast<int>(intensity))});
     }

@@ -130,9 +130,9 @@ TEST(Report, KeysComeInTheDocumentedOrder) {
   EXPECT_EQ(r.report["input"]["path"], "clips/Swing.BVH");
   EXPECT_EQ(r.report["input"]["format"], "bvh");
   const ordered_json& animation = r.report["animations"][0];
-  EXPECT_EQ(keys(animation),
-            (std::vector<std::string>{"name", "fps", "frames", "duration_s", "start_s",
-                                      "main_effector", "periods", "foot_contacts", "emotions"}));
+  EXPECT_EQ(keys(animation), (std::vector<std::string>{"name", "fps", "frames", "duration_s",
+                                                       "start_s", "main_effector", "periods",
+                                                       "foot_contacts", "action", "emotions"}));
   EXPECT_EQ(keys(animation["periods"][0]),
             (std::vector<std::string>{"start_frame", "end_frame", "start_s", "end_s", "category",
                                       "peak_speed_mps", "path_length_m"}));

@@ -92,7 +92,8 @@ TEST_P(SharedLegs, HingesStayBentTheRightWayAndTheIkAddsNoSpin) {
       ASSERT_TRUE(result.ok()) << result.error().message();
       const LegNumbers before = legNumbers(
           measureMotionQuality(source, result->clip, result->warp, *mapping, segmentation));
-      applyConstraints(result->clip, source, result->warp, *mapping, segmentation, {});
+      applyConstraints(result->clip, source, result->warp, *mapping, segmentation, {},
+                       result->stride);
       const LegNumbers after = legNumbers(
           measureMotionQuality(source, result->clip, result->warp, *mapping, segmentation));
       const std::string what = std::filesystem::path(relative).stem().string() + " " + emotion +
