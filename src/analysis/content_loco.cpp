@@ -38,7 +38,7 @@ FitPair fitPairOf(const CalibrationPair& pair) {
 Result<std::vector<CalibrationPair>>
 loadCalibrationSet(const std::vector<CalibrationEntry>& entries) {
   std::vector<CalibrationPair> set;
-  set.reserve(entries.size()); // FitPair points into the takes
+  set.reserve(entries.size());
   for (const CalibrationEntry& entry : entries) {
     Result<Take> neutral = loadTake(entry.neutral, std::nullopt);
     if (!neutral) {

@@ -52,10 +52,12 @@ double meanLimbAngularSpeed(const Clip& clip, const HumanoidMapping& mapping, in
       continue;
     }
     for (int k = step; k < clip.frameCount(); k += step) {
-      const glm::quat a = clip.local(k - step, joint).rotation;
-      const glm::quat b = clip.local(k, joint).rotation;
-      const double cosHalf = std::min(1.0, std::abs(static_cast<double>(glm::dot(a, b))));
-      speeds.push_back(2.0 * std::acos(cosHalf) / dt);
+      // atan2 of the relative rotation's parts, not acos of a dot near 1: small steps keep
+      // their precision, so two rigs of one motion agree.
+      const glm::dquat relative = glm::inverse(glm::dquat(clip.local(k - step, joint).rotation)) *
+                                  glm::dquat(clip.local(k, joint).rotation);
+      const double sine = glm::length(glm::dvec3(relative.x, relative.y, relative.z));
+      speeds.push_back(2.0 * std::atan2(sine, std::abs(relative.w)) / dt);
     }
   }
   return mean(speeds);
@@ -86,41 +88,48 @@ int firstMapped(const HumanoidMapping& mapping, std::initializer_list<Role> role
   return -1;
 }
 
-// p95 / mean of the acceleration magnitude and SD / mean of the speed of one body-space path
-// sampled every `step` frames.
-struct EffectorShape {
-  double peakiness = 0.0;
-  double variation = 0.0;
-};
-
-EffectorShape effectorShape(const std::vector<glm::vec3>& path, int step, double dt) {
+// The speeds and acceleration magnitudes of the effectors' body-space paths sampled every
+// `step` frames, pooled: a still foot adds values near zero whichever rig it is on, where its own
+// p95 / mean would be a ratio of float noise.
+struct EffectorSamples {
   std::vector<double> speed;
   std::vector<double> acceleration;
-  for (size_t k = static_cast<size_t>(step); k < path.size(); k += static_cast<size_t>(step)) {
-    speed.push_back(glm::distance(path[k], path[k - step]) / dt);
-    if (k + static_cast<size_t>(step) < path.size()) {
-      acceleration.push_back(glm::length(path[k + step] - 2.0F * path[k] + path[k - step]) /
-                             (dt * dt));
+
+  void add(const std::vector<glm::vec3>& path, int step, double dt) {
+    for (size_t k = static_cast<size_t>(step); k < path.size(); k += static_cast<size_t>(step)) {
+      speed.push_back(glm::distance(path[k], path[k - step]) / dt);
+      if (k + static_cast<size_t>(step) < path.size()) {
+        acceleration.push_back(glm::length(path[k + step] - 2.0F * path[k] + path[k - step]) /
+                               (dt * dt));
+      }
     }
   }
-  EffectorShape shape;
-  const double meanAcceleration = mean(acceleration);
-  if (meanAcceleration > 1e-9) {
-    std::sort(acceleration.begin(), acceleration.end());
-    const double p95 =
-        acceleration[static_cast<size_t>(0.95 * static_cast<double>(acceleration.size() - 1))];
-    shape.peakiness = p95 / meanAcceleration;
+
+  // p95 / mean of the accelerations, 0 without motion.
+  [[nodiscard]] double peakiness() const {
+    const double meanAcceleration = mean(acceleration);
+    if (meanAcceleration <= 1e-9) {
+      return 0.0;
+    }
+    std::vector<double> sorted = acceleration;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted[static_cast<size_t>(0.95 * static_cast<double>(sorted.size() - 1))] /
+           meanAcceleration;
   }
-  const double meanSpeed = mean(speed);
-  if (meanSpeed > 1e-9) {
+
+  // SD / mean of the speeds, 0 without motion.
+  [[nodiscard]] double variation() const {
+    const double meanSpeed = mean(speed);
+    if (meanSpeed <= 1e-9) {
+      return 0.0;
+    }
     double squares = 0.0;
-    for (const double s : speed) {
-      squares += (s - meanSpeed) * (s - meanSpeed);
+    for (const double v : speed) {
+      squares += (v - meanSpeed) * (v - meanSpeed);
     }
-    shape.variation = std::sqrt(squares / static_cast<double>(speed.size())) / meanSpeed;
+    return std::sqrt(squares / static_cast<double>(speed.size())) / meanSpeed;
   }
-  return shape;
-}
+};
 
 } // namespace
 
@@ -212,19 +221,25 @@ FeatureVector describeMotion(const Clip& clip, const HumanoidMapping& mapping) {
   set(out, Feature::shoulder_height, mean(shoulderHeight));
   set(out, Feature::hand_distance, mean(handDistance));
 
-  std::vector<double> peakiness;
-  std::vector<double> variation;
+  // Each effector's log ratios weighted by its mean speed: a still foot, whose ratios are float
+  // noise, counts for nothing whichever rig it is on.
+  double weight = 0.0;
+  double peakiness = 0.0;
+  double variation = 0.0;
   for (const int effector : effectors) {
     std::vector<glm::vec3> path = bodyTrack(tracks, mapping, effector);
     for (glm::vec3& p : path) {
       p *= static_cast<float>(lengthScale);
     }
-    const EffectorShape shape = effectorShape(path, step, dt);
-    peakiness.push_back(logOrZero(shape.peakiness));
-    variation.push_back(logOrZero(shape.variation));
+    EffectorSamples samples;
+    samples.add(path, step, dt);
+    const double w = mean(samples.speed);
+    weight += w;
+    peakiness += w * logOrZero(samples.peakiness());
+    variation += w * logOrZero(samples.variation());
   }
-  set(out, Feature::peakiness, mean(peakiness));
-  set(out, Feature::speed_variation, mean(variation));
+  set(out, Feature::peakiness, weight > 1e-9 ? peakiness / weight : 0.0);
+  set(out, Feature::speed_variation, weight > 1e-9 ? variation / weight : 0.0);
   return out;
 }
 

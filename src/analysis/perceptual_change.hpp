@@ -17,10 +17,11 @@
 // - shoulder_height: how far the upper-arm joints sit above the neck along that trunk line
 //   (metres, positive up; shrugging raises it, hanging shoulders lower it);
 // - hand_distance: the hands' mean distance from the chest (metres);
-// - peakiness: log of p95 / mean of the hands' and feet's body-space acceleration magnitude,
-//   averaged over those effectors (sharp starts and stops raise it);
+// - peakiness: log of p95 / mean of each hand's and foot's body-space acceleration magnitude,
+//   averaged over the four weighted by their mean speed, so a still foot (whose ratio is float
+//   noise) counts for nothing (sharp starts and stops raise it);
 // - speed_variation: log of the coefficient of variation (SD / mean) of the same effectors'
-//   body-space speed (even pacing lowers it).
+//   body-space speed, averaged the same way (even pacing lowers it).
 // A feature whose joints are not mapped, or a log of a zero, is 0 in both clips, so its change
 // is 0.
 //

@@ -12,7 +12,7 @@
 namespace emotionize {
 
 // In Feature order, in each feature's unit:
-//   tempo            0.764154
+//   tempo            0.763591
 //   range_A          0.665996
 //   range_B          0.610695
 //   range_C          0.344459
@@ -20,10 +20,10 @@ namespace emotionize {
 //   trunk_flexion    4.93123
 //   shoulder_height  0.00499721
 //   hand_distance    0.0947749
-//   peakiness        0.19948
-//   speed_variation  0.270937
+//   peakiness        0.257862
+//   speed_variation  0.256006
 inline constexpr std::array<double, 10> kCalibrationChangeSd = {
-    0.764154, 0.665996,   0.610695,  0.344459, 17.728,
-    4.93123,  0.00499721, 0.0947749, 0.19948,  0.270937};
+    0.763591, 0.665996,   0.610695,  0.344459, 17.728,
+    4.93123,  0.00499721, 0.0947749, 0.257862, 0.256006};
 
 } // namespace emotionize

@@ -141,9 +141,9 @@ TEST(Report, KeysComeInTheDocumentedOrder) {
   EXPECT_EQ(animation["main_effector"]["role"], "rightHand");
   EXPECT_EQ(animation["main_effector"]["joint"], "Hand_R");
   const ordered_json& sad = animation["emotions"]["sad"];
-  EXPECT_EQ(keys(sad),
-            (std::vector<std::string>{"output", "animation", "profile", "intensity", "domains",
-                                      "fps", "duration_s", "periods", "measured", "constraints"}));
+  EXPECT_EQ(keys(sad), (std::vector<std::string>{"output", "animation", "profile", "intensity",
+                                                 "domains", "fps", "duration_s", "periods",
+                                                 "measured", "constraints", "perceptual"}));
   EXPECT_EQ(sad["output"], "swing.sad.glb");
   EXPECT_EQ(
       keys(sad["constraints"]),
