@@ -70,6 +70,8 @@ else()
   set(pc_libs_private "-ltinygltf")
   set(pc_requires_private "cairo spdlog assimp")
 endif()
+# The prefix relative to the .pc file, so an installed tree can move (pkg-config's pcfiledir).
+file(RELATIVE_PATH pc_prefix "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/root")
 configure_file(cmake/emotionize.pc.in "${PROJECT_BINARY_DIR}/emotionize.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/emotionize.pc"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT development)

@@ -9,16 +9,17 @@ set(CPACK_PACKAGE_VENDOR "the emotionize developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "turns neutral character animation into emotional variants")
 set(CPACK_PACKAGE_DESCRIPTION
-  "emotionize reads neutral character animation (BVH, glTF, FBX, Collada), maps its joints
-onto a humanoid skeleton, segments it into periods and writes angry, sad and happy
-variants as glTF (or BVH) with a JSON report of what it found and did.")
+  "emotionize reads neutral character animation (BVH, glTF, FBX, Collada),
+maps its joints onto a humanoid skeleton, segments it into periods and
+writes angry, sad and happy variants as glTF (or BVH) with a JSON report
+of what it found and did.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME emotionize)
 set(CPACK_DEBIAN_RUNTIME_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_MAINTAINER "emotionize developers <emotionize@localhost>")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "emotionize developers <emotionize-devel@example.org>")
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
