@@ -12,6 +12,7 @@
 //   apply.hpp      one emotion on a prepared motion (modifiers, constraints, quality)
 //   write.hpp      glTF/GLB/BVH bytes or files, the report
 //   batch.hpp      the command line's batch conversion of files
+//   preview.hpp    a conversion's preview picture and player page drawn again from its report
 //
 // No global state: every call works on the values it is given. Distinct objects may be used
 // from different threads at once; the objects themselves are immutable.
@@ -22,6 +23,7 @@
 #include <emotionize/clip.hpp>
 #include <emotionize/motion.hpp>
 #include <emotionize/prepare.hpp>
+#include <emotionize/preview.hpp>
 #include <emotionize/profile.hpp>
 #include <emotionize/result.hpp>
 #include <emotionize/version.hpp>

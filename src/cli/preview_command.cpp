@@ -11,12 +11,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <emotionize/preview.hpp>
+#include <emotionize/write.hpp>
+
 #include "cli/commands.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/logging.hpp"
-#include "io/atomic_file.hpp"
-#include "pipeline/preview_output.hpp"
-#include "preview/report_source.hpp"
 
 namespace emotionize {
 namespace {
@@ -25,28 +25,26 @@ namespace fs = std::filesystem;
 
 struct PreviewCommandOptions {
   fs::path report;
-  ReportPreviewOptions source;
-  std::optional<double> bvh_scale;
+  api::PreviewOptions source;
 };
 
-int runPreview(PreviewCommandOptions options) {
-  options.source.read.bvh.scale_to_metres = options.bvh_scale;
-  Result<PreviewInput> preview = previewFromReport(options.report, options.source);
+int runPreview(const PreviewCommandOptions& options) {
+  Result<api::PreviewSource> preview = api::readPreviewSource(options.report, options.source);
   if (!preview) {
     spdlog::error("{}", preview.error().message());
     return kExitInputFailed;
   }
-  Result<EncodedPreview> files = encodePreviewFiles(*preview, previewPathsFor(options.report));
+  Result<api::PreviewFiles> files = api::encodePreview(*preview, options.report);
   if (!files) {
     spdlog::error("{}", files.error().message());
     return kExitOutputFailed;
   }
-  for (size_t i = 0; i < files->paths.size(); ++i) {
-    if (Status written = writeFileAtomically(files->paths[i], files->files[i]); !written) {
+  for (const api::PreviewFile& file : files->files) {
+    if (Status written = api::writeFileAtomically(file.path, file.bytes); !written) {
       spdlog::error("{}", written.error().message());
       return kExitOutputFailed;
     }
-    spdlog::info("wrote {}", files->paths[i].string());
+    spdlog::info("wrote {}", file.path.string());
   }
   if (files->refused) {
     spdlog::error("{}", files->refused->message());
@@ -68,7 +66,7 @@ Subcommand addPreviewCommand(CLI::App& app) {
                   "or the report's)");
   sub->add_option("--preview-clip", options->source.clip,
                   "the animation to preview (default: the first)");
-  sub->add_option("--bvh-scale", options->bvh_scale,
+  sub->add_option("--bvh-scale", options->source.bvh_scale,
                   "BVH units to metres, as given to the conversion (default: detected)");
   return {sub, [options]() {
             setupLogging(LogFormat::text, Verbosity::normal);
