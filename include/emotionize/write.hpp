@@ -40,7 +40,9 @@ struct EncodeOptions {
 [[nodiscard]] const char* extensionOf(OutputFormat format); // "glb", "gltf", "bvh"
 
 // Writes `bytes` to a temporary file beside `path` and renames it over `path`, so `path` is
-// never a partial file. Errors name the path.
+// never a partial file (the folder must exist). The first write into a folder removes the
+// temporary files a killed run of emotionize on this host left there, and logs that through
+// spdlog's default logger. Safe from several threads at once. Errors name the path.
 [[nodiscard]] Status writeFileAtomically(const std::filesystem::path& path,
                                          std::span<const unsigned char> bytes);
 
