@@ -20,8 +20,12 @@ if(HELP2MAN)
     DEPENDS emotionize
     COMMENT "Generating the man page from emotionize --help"
     VERBATIM)
-  add_custom_target(emotionize_man_page ALL DEPENDS "${man_page}")
-  install(FILES "${man_page}" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+  add_custom_command(OUTPUT "${man_page}.gz"
+    COMMAND gzip -9nkf "${man_page}"
+    DEPENDS "${man_page}"
+    VERBATIM)
+  add_custom_target(emotionize_man_page ALL DEPENDS "${man_page}.gz")
+  install(FILES "${man_page}.gz" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
 else()
   message(WARNING "help2man not found (scripts/install-deps installs it): no man page is "
                   "built or installed")
