@@ -8,10 +8,9 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "the emotionize developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "turns neutral character animation into emotional variants")
-# The package's Description: the summary line, then the extended description.
+# The extended description (CPack puts the summary above it).
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION
-  "turns neutral character animation into emotional variants
-emotionize reads neutral character animation (BVH, glTF, FBX, Collada),
+  "emotionize reads neutral character animation (BVH, glTF, FBX, Collada),
 maps its joints onto a humanoid skeleton, segments it into periods and
 writes angry, sad and happy variants as glTF (or BVH) with a JSON report
 of what it found and did.")
