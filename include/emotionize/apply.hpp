@@ -28,12 +28,17 @@
 
 namespace emotionize::api {
 
-enum class Modifier { speed, range, posture };
+// The chain's modifiers (README, "How it works"); they run in the chain's fixed order whatever
+// the order given here. stride acts on locomotion only.
+enum class Modifier { range, posture, trunk, shoulders, arms, stride, speed };
 
 struct ApplyOptions {
   double intensity = 1.0; // [0, 2]
-  std::vector<Modifier> modifiers = {Modifier::speed, Modifier::range, Modifier::posture};
+  std::vector<Modifier> modifiers = {Modifier::range,     Modifier::posture, Modifier::trunk,
+                                     Modifier::shoulders, Modifier::arms,    Modifier::stride,
+                                     Modifier::speed};
   bool constraints = true;     // keep planted feet and effector targets
+  bool keep_path = false;      // the stride keeps the source's root path and footprints
   bool quality_errors = false; // a motion-quality breach fails the call
   // The emotion's name in animation names and the report; empty = the profile's name.
   std::string emotion_name;

@@ -23,7 +23,7 @@ struct ConvertOptions {
   std::vector<std::string> inputs;   // files, folders, "@list.txt", "-"
   std::vector<std::string> emotions; // shipped names or profile paths; empty = all but neutral
   double intensity = 1.0;            // 0..2
-  std::vector<std::string> only;     // modifiers to run (speed, range, posture); empty = all
+  std::vector<std::string> only;     // modifiers to run (README's names); empty = all
   std::vector<std::string> skip;     // modifiers to leave out
   std::string out_dir;               // empty = next to each input
   std::string name_pattern = "{stem}.{emotion}.{ext}";
@@ -36,6 +36,7 @@ struct ConvertOptions {
   std::string map_file;            // role -> joint JSON
   std::string character_file;      // mapping + per-animation settings
   bool constraints = true;         // foot contacts and effector targets
+  bool keep_path = false;          // the stride keeps the source's root path and footprints
   bool quality_errors = false;     // a motion-quality breach fails the input
   int jobs = 0;                    // 0 = number of cores
   std::string shard;               // "K/N", empty = everything

@@ -19,6 +19,10 @@ emotionize::Domain internalDomain(Modifier modifier) {
   switch (modifier) {
   case Modifier::range: return emotionize::Domain::range;
   case Modifier::posture: return emotionize::Domain::posture;
+  case Modifier::trunk: return emotionize::Domain::trunk;
+  case Modifier::shoulders: return emotionize::Domain::shoulders;
+  case Modifier::arms: return emotionize::Domain::arms;
+  case Modifier::stride: return emotionize::Domain::stride;
   case Modifier::speed: break;
   }
   return emotionize::Domain::speed;
@@ -72,6 +76,7 @@ Result<Variant> applyEmotion(const PreparedMotion& prepared, const Profile& prof
   }
   ChainOptions chain;
   chain.intensity = options.intensity;
+  chain.keep_path = options.keep_path;
   chain.domains.clear();
   for (const Modifier modifier : options.modifiers) {
     chain.domains.insert(internalDomain(modifier));
@@ -84,7 +89,9 @@ Result<Variant> applyEmotion(const PreparedMotion& prepared, const Profile& prof
   for (std::size_t a = 0; a < input.animations.size(); ++a) {
     const PreparedAnimation& animation = input.animations[a];
     const PreparedClip& source = animation.prepared;
-    Result<EmotionResult> result = emotionize::applyEmotion(source, emotionProfile, chain);
+    ChainOptions animationChain = chain;
+    animationChain.keep_path = chain.keep_path || animation.settings.keep_path.value_or(false);
+    Result<EmotionResult> result = emotionize::applyEmotion(source, emotionProfile, animationChain);
     if (!result) {
       return Error{result.error().where,
                    "emotion '" + variant.emotion + "': " + result.error().what};
@@ -93,9 +100,9 @@ Result<Variant> applyEmotion(const PreparedMotion& prepared, const Profile& prof
                                             variant.emotion, static_cast<int>(a), false);
     ReportEmotion entry{variant.emotion, "", name, std::move(result->summary), {}, {}};
     if (options.constraints) {
-      entry.constraints =
-          applyConstraints(result->clip, source.clip(), result->warp, source.mapping(),
-                           source.segmentation(), animation.settings.effector_targets);
+      entry.constraints = applyConstraints(result->clip, source.clip(), result->warp,
+                                           source.mapping(), source.segmentation(),
+                                           animation.settings.effector_targets, result->stride);
     }
     MotionQuality quality = measureMotionQuality(source.clip(), result->clip, result->warp,
                                                  source.mapping(), source.segmentation());

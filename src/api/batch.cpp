@@ -28,6 +28,7 @@ emotionize::ConvertOptions internalOptions(const ConvertOptions& options) {
   o.map_file = options.map_file;
   o.character_file = options.character_file;
   o.constraints = options.constraints;
+  o.keep_path = options.keep_path;
   o.quality_errors = options.quality_errors;
   o.jobs = options.jobs;
   o.shard = options.shard;
