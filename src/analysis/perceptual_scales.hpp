@@ -16,14 +16,14 @@ namespace emotionize {
 //   range_A          0.665996
 //   range_B          0.610695
 //   range_C          0.344459
-//   head_pitch       17.728
-//   trunk_flexion    4.93123
+//   head_pitch       18.6431
+//   trunk_flexion    5.8644
 //   shoulder_height  0.00499721
 //   hand_distance    0.0947749
 //   peakiness        0.257862
 //   speed_variation  0.256006
 inline constexpr std::array<double, 10> kCalibrationChangeSd = {
-    0.763591, 0.665996,   0.610695,  0.344459, 17.728,
-    4.93123,  0.00499721, 0.0947749, 0.257862, 0.256006};
+    0.763591, 0.665996,   0.610695,  0.344459, 18.6431,
+    5.8644,   0.00499721, 0.0947749, 0.257862, 0.256006};
 
 } // namespace emotionize

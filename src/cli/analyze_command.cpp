@@ -247,16 +247,8 @@ Status checkOutputs(const AnalyzeOptions& options, const std::vector<PathPair>& 
   if (!options.pairs_file.empty()) {
     read.add(options.pairs_file, "the pairs list");
   }
-  for (const fs::path& output : {options.output, options.leave_one_out_table}) {
-    if (output.empty()) {
-      continue;
-    }
-    if (Status free = read.checkOutput(output, "choose another output path"); !free) {
-      return free;
-    }
-    read.add(output, "the other output");
-  }
-  return {};
+  return read.claimOutputs({options.output, options.leave_one_out_table},
+                           "choose another output path");
 }
 
 int runAnalyze(const AnalyzeOptions& options) {

@@ -73,16 +73,7 @@ Status checkOutputs(const JudgeOptions& options, const std::vector<CalibrationEn
     read.add(entry.neutral, "a neutral take");
     read.add(entry.emotional, "an emotional take");
   }
-  for (const fs::path& output : {options.table, options.changes_csv}) {
-    if (output.empty()) {
-      continue;
-    }
-    if (Status free = read.checkOutput(output, "choose another output path"); !free) {
-      return free;
-    }
-    read.add(output, "the other output");
-  }
-  return {};
+  return read.claimOutputs({options.table, options.changes_csv}, "choose another output path");
 }
 
 Status writeText(const fs::path& path, const std::string& text) {

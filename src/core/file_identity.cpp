@@ -67,4 +67,17 @@ Status ReadFiles::checkOutput(const fs::path& output, std::string_view hint) con
                                     (hint.empty() ? "" : "; " + std::string(hint))};
 }
 
+Status ReadFiles::claimOutputs(std::initializer_list<fs::path> outputs, std::string_view hint) {
+  for (const fs::path& output : outputs) {
+    if (output.empty()) {
+      continue;
+    }
+    if (Status free = checkOutput(output, hint); !free) {
+      return free;
+    }
+    add(output, "the other output");
+  }
+  return {};
+}
+
 } // namespace emotionize

@@ -9,6 +9,7 @@
 // "b.glb" collide before either exists).
 
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
@@ -40,6 +41,10 @@ public:
   // walk.bvh; <hint>".
   [[nodiscard]] Status checkOutput(const std::filesystem::path& output,
                                    std::string_view hint) const;
+  // checkOutput for each non-empty path of `outputs` in turn, each then added as "the other
+  // output", so two outputs of one command cannot name one file either.
+  [[nodiscard]] Status claimOutputs(std::initializer_list<std::filesystem::path> outputs,
+                                    std::string_view hint);
 
 private:
   std::map<std::string, Entry> by_path_;

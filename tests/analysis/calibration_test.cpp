@@ -11,16 +11,11 @@
 #include "analysis/profile_json.hpp"
 #include "emotion/profile_parser.hpp"
 #include "modify/chain.hpp"
+#include "support/sample_take.hpp"
 #include "support/test_paths.hpp"
 
 namespace emotionize {
 namespace {
-
-Take sampleWalk() {
-  Result<Take> take = loadTake(test::sourceDir() / "samples/walk.bvh", std::nullopt);
-  EXPECT_TRUE(take.ok()) << (take.ok() ? "" : take.error().message());
-  return std::move(take.value());
-}
 
 EmotionProfile knownProfile() {
   EmotionProfile p;
@@ -34,7 +29,7 @@ EmotionProfile knownProfile() {
 }
 
 TEST(Calibration, RecoversTheProfileThatMadeAnOutput) {
-  const Take neutral = sampleWalk();
+  const Take neutral = test::sampleWalkTake();
   Result<EmotionResult> made = applyEmotion(neutral.prepared, knownProfile(), {});
   ASSERT_TRUE(made.ok());
   const StyleChange target =
@@ -52,7 +47,7 @@ TEST(Calibration, RecoversTheProfileThatMadeAnOutput) {
 }
 
 TEST(Calibration, NeutralChangeGivesTheIdentity) {
-  const Take neutral = sampleWalk();
+  const Take neutral = test::sampleWalkTake();
   Result<CalibrationResult> fit = calibrateProfile(neutral, StyleChange{}, EmotionProfile{});
   ASSERT_TRUE(fit.ok());
   EXPECT_TRUE(fit->converged);

@@ -9,16 +9,10 @@
 #include "analysis/fit_parameters.hpp"
 #include "analysis/joint_fit.hpp"
 #include "emotion/profile_schema.hpp"
-#include "support/test_paths.hpp"
+#include "support/sample_take.hpp"
 
 namespace emotionize {
 namespace {
-
-Take sampleWalk() {
-  Result<Take> take = loadTake(test::sourceDir() / "samples/walk.bvh", std::nullopt);
-  EXPECT_TRUE(take.ok()) << (take.ok() ? "" : take.error().message());
-  return std::move(take.value());
-}
 
 EmotionProfile knownProfile() {
   EmotionProfile p;
@@ -34,7 +28,7 @@ FitPair pairOf(const Take& take, const FeatureVector& realScaled) {
 }
 
 TEST(JointFit, RecoversTheProfileThatMadeAChange) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   FitPair pair = pairOf(walk, {});
   Result<FeatureVector> target = generatedChange(pair, knownProfile());
   ASSERT_TRUE(target.ok());
@@ -48,7 +42,7 @@ TEST(JointFit, RecoversTheProfileThatMadeAChange) {
 }
 
 TEST(JointFit, OneOddPairPullsLessThanInALeastSquaresFit) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   FitPair pair = pairOf(walk, {});
   Result<FeatureVector> target = generatedChange(pair, knownProfile());
   ASSERT_TRUE(target.ok());

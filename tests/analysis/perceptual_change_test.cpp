@@ -12,16 +12,11 @@
 #include "core/pose.hpp"
 #include "mapping/joint_mapper.hpp"
 #include "modify/chain.hpp"
+#include "support/sample_take.hpp"
 #include "support/test_paths.hpp"
 
 namespace emotionize {
 namespace {
-
-Take sampleWalk() {
-  Result<Take> take = loadTake(test::sourceDir() / "samples/walk.bvh", std::nullopt);
-  EXPECT_TRUE(take.ok()) << (take.ok() ? "" : take.error().message());
-  return std::move(take.value());
-}
 
 FeatureVector describe(const Clip& clip) {
   Result<HumanoidMapping> mapping = mapHumanoid(clip, MappingOverrides{});
@@ -66,20 +61,20 @@ void expectSameMotion(const FeatureVector& a, const FeatureVector& b, double log
 }
 
 TEST(PerceptualChange, TheSameMotionAtFourTimesTheFrameRateMeasuresTheSame) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   const Clip& clip = walk.prepared.clip();
   // Interpolation smooths the path a little; the 30 Hz grid keeps the effector shape close.
   expectSameMotion(describe(clip), describe(resampled(clip, 4)), 0.1);
 }
 
 TEST(PerceptualChange, TheSameMotionInCentimetresMeasuresTheSame) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   expectSameMotion(describe(walk.prepared.clip()), describe(inCentimetres(walk.prepared.clip())),
                    1e-3);
 }
 
 TEST(PerceptualChange, AClipComparedWithItselfHasNoChange) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   const FeatureVector d = describeMotion(walk.prepared.clip(), walk.prepared.mapping());
   for (const double v : perceptualChange(d, d)) {
     EXPECT_EQ(v, 0.0);
@@ -98,7 +93,7 @@ double at(const FeatureVector& v, Feature f) {
 }
 
 TEST(PerceptualChange, ASlowerTempoLowersTheTempoFeatureByItsLogRatio) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   EmotionProfile slow;
   slow.speed.tempo_factor = 0.7;
   const FeatureVector change = changeMadeBy(walk, slow);
@@ -108,7 +103,7 @@ TEST(PerceptualChange, ASlowerTempoLowersTheTempoFeatureByItsLogRatio) {
 }
 
 TEST(PerceptualChange, PostureAndRangeShowInTheirFeatures) {
-  const Take walk = sampleWalk();
+  const Take walk = test::sampleWalkTake();
   EmotionProfile bent;
   bent.posture[PostureGroup::head].pitch_deg = 12.0;
   bent.posture[PostureGroup::spine].pitch_deg = 8.0;

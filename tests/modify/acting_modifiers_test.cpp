@@ -77,8 +77,8 @@ TEST(ShoulderOffset, RaisesAndProtractsTheShouldersWhileTheArmsKeepTheirDirectio
   }
 }
 
-// Signed flexion of the right elbow at frame k, about its measured hinge axis.
-float rightElbowFlexion(const Clip& clip, const HingeLimit& elbow, int k) {
+// Signed flexion of an elbow at frame k, about its hinge axis.
+float elbowFlexion(const Clip& clip, const HingeLimit& elbow, int k) {
   const std::vector<Transform> model = modelPose(clip, k);
   const IkChain& c = elbow.chain;
   return hingeFlexion(model[c.upper].translation, model[c.lower].translation,
@@ -89,22 +89,20 @@ float rightElbowFlexion(const Clip& clip, const HingeLimit& elbow, int k) {
 TEST(ArmCarriage, BendsEachElbowAboutItsOwnHingeByTheAngle) {
   const test::SyntheticHumanoid h = test::syntheticHumanoid();
   const std::vector<HingeLimit> hinges = measureHingeLimits(h.clip, h.mapping);
-  const auto elbow = std::find_if(hinges.begin(), hinges.end(), [](const HingeLimit& l) {
-    return l.role == Role::rightLowerArm;
-  });
-  ASSERT_NE(elbow, hinges.end());
   Clip carried = h.clip;
   applyArmCarriage(carried, h.mapping, hinges, 15.0, 0.0);
-  for (int k = 0; k < h.clip.frameCount(); k += 7) {
-    EXPECT_NEAR(rightElbowFlexion(carried, *elbow, k) - rightElbowFlexion(h.clip, *elbow, k),
-                glm::radians(15.0F), 1e-4F)
-        << "frame " << k;
+  // The right elbow bends in the source (a measured axis); the left is straight throughout
+  // (the anatomical axis, modify/hinge_limits.hpp): both bend by the angle.
+  for (const Role role : {Role::rightLowerArm, Role::leftLowerArm}) {
+    const auto elbow = std::find_if(hinges.begin(), hinges.end(),
+                                    [&](const HingeLimit& l) { return l.role == role; });
+    ASSERT_NE(elbow, hinges.end()) << roleName(role);
+    for (int k = 0; k < h.clip.frameCount(); k += 7) {
+      EXPECT_NEAR(elbowFlexion(carried, *elbow, k) - elbowFlexion(h.clip, *elbow, k),
+                  glm::radians(15.0F), 1e-4F)
+          << roleName(role) << " frame " << k;
+    }
   }
-  // The left elbow is straight throughout in the source: no axis, left as it is.
-  const int leftElbow = h.mapping.joint(Role::leftLowerArm);
-  EXPECT_LT(
-      quatDistance(carried.local(10, leftElbow).rotation, h.clip.local(10, leftElbow).rotation),
-      1e-6F);
 }
 
 TEST(ArmCarriage, AbductionLiftsBothArmsAwayFromTheBody) {
