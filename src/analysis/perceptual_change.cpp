@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "analysis/perceptual_scales.hpp"
+#include "core/pose.hpp"
 #include "emotion/amplitude.hpp"
 #include "emotion/body_frame.hpp"
 #include "segment/effector_signals.hpp"
@@ -12,7 +14,10 @@
 namespace emotionize {
 namespace {
 
-constexpr double kReferenceHeightM = 1.7;
+// The length along the bones from a foot to the head (shin, thigh, and the spine chain from the
+// hips to the head) of a 1.7 m body: the ankle's height and the top of the head are not on
+// bones, so about 0.88 of the height (the sample walk: 1.53 m of 1.74 m).
+constexpr double kReferenceBoneHeightM = 1.5;
 constexpr double kGridHz = 30.0;
 constexpr Role kLimbs[] = {Role::leftUpperArm,  Role::leftLowerArm, Role::rightUpperArm,
                            Role::rightLowerArm, Role::leftUpperLeg, Role::leftLowerLeg,
@@ -77,6 +82,35 @@ double categoryRange(const Clip& clip, const HumanoidMapping& mapping, RangeCate
     amplitudes.push_back(rotationAmplitudeDeg(track));
   }
   return mean(amplitudes);
+}
+
+// The foot-to-head length along the bones, at the first frame; 0 when a role is missing. Unlike
+// the mapper's height (measured in the rest pose, which may be mid-stride), no pose changes it.
+double boneHeight(const Clip& clip, const HumanoidMapping& mapping) {
+  // In model space: a file's units may be a scale on an ancestor (FBX in centimetres).
+  const std::vector<Transform> model = modelPose(clip, 0);
+  const auto bone = [&](int joint) {
+    return static_cast<double>(
+        glm::distance(model[joint].translation, model[clip.skeleton.parents[joint]].translation));
+  };
+  const int hips = mapping.joint(Role::hips);
+  const int head = mapping.joint(Role::head);
+  double leg = 0.0;
+  for (const auto& [lower, foot] : {std::pair{Role::leftLowerLeg, Role::leftFoot},
+                                    std::pair{Role::rightLowerLeg, Role::rightFoot}}) {
+    if (mapping.joint(lower) >= 0 && mapping.joint(foot) >= 0) {
+      leg = std::max(leg, bone(mapping.joint(lower)) + bone(mapping.joint(foot)));
+    }
+  }
+  if (hips < 0 || head < 0 || leg <= 0.0) {
+    return 0.0;
+  }
+  double spine = 0.0;
+  int j = head;
+  for (; j >= 0 && j != hips; j = clip.skeleton.parents[j]) {
+    spine += bone(j);
+  }
+  return j == hips ? leg + spine : 0.0;
 }
 
 int firstMapped(const HumanoidMapping& mapping, std::initializer_list<Role> roles) {
@@ -156,8 +190,8 @@ FeatureVector describeMotion(const Clip& clip, const HumanoidMapping& mapping) {
   }
   const int step = gridStep(clip);
   const double dt = step / clip.fps;
-  const double lengthScale =
-      mapping.frame.height_m > 1e-3F ? kReferenceHeightM / mapping.frame.height_m : 1.0;
+  const double bones = boneHeight(clip, mapping);
+  const double lengthScale = bones > 1e-3 ? kReferenceBoneHeightM / bones : 1.0;
 
   set(out, Feature::tempo, logOrZero(meanLimbAngularSpeed(clip, mapping, step)));
   set(out, Feature::range_A, logOrZero(categoryRange(clip, mapping, RangeCategory::A)));

@@ -5,9 +5,9 @@
 // or frame rates of the same motion give the same numbers.
 //
 // Per clip (describeMotion), over all frames, in the heading frame (the character frame turned
-// with the hips, emotion/body_frame.hpp); lengths in metres of a 1.7 m body (scaled by
-// 1.7 / the character's height); speeds and accelerations on a ~30 Hz grid (every
-// round(fps / 30)-th frame), so a 120 fps clip is not noisier than a 30 fps one:
+// with the hips, emotion/body_frame.hpp); lengths in metres of a 1.7 m body (scaled by its
+// foot-to-head length along the bones, which no pose changes); speeds and accelerations on a ~30 Hz
+// grid (every round(fps / 30)-th frame), so a 120 fps clip is not noisier than a 30 fps one:
 // - tempo: log of the mean angular speed (rad/s) of the upper and lower arms and legs;
 // - range_A/B/C: log of the mean angle (degrees) of each mapped joint of the category (hips
 //   excepted: its rotation carries the heading) from its path-weighted mean orientation

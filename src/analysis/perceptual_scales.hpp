@@ -18,12 +18,12 @@ namespace emotionize {
 //   range_C          0.344459
 //   head_pitch       18.6431
 //   trunk_flexion    5.8644
-//   shoulder_height  0.00499721
-//   hand_distance    0.0947749
-//   peakiness        0.257862
+//   shoulder_height  0.00474388
+//   hand_distance    0.0930067
+//   peakiness        0.257863
 //   speed_variation  0.256006
 inline constexpr std::array<double, 10> kCalibrationChangeSd = {
     0.763591, 0.665996,   0.610695,  0.344459, 18.6431,
-    5.8644,   0.00499721, 0.0947749, 0.257862, 0.256006};
+    5.8644,   0.00474388, 0.0930067, 0.257863, 0.256006};
 
 } // namespace emotionize

@@ -24,12 +24,9 @@
 //     rest pose, which comes out 0.0025 degrees apart; the posture measures use the facing
 //     levelled (emotion/body_frame.hpp), so only the rolls read it, through the pitch: angry's
 //     spine roll, 0.036 degrees, moves by 3e-4. Those two are compared without the rolls.
-//     The mapper's height is measured in that rest pose too (1.658 m against 1.74 m), and the
-//     perceptual measure's lengths are normalised by it (analysis/perceptual_change.hpp), so
-//     the hand distance differs by the heights' ratio: left out for every Blender walk until
-//     the measure normalises by a length no pose changes (the bones'). Open, not explained yet:
-//     happy's largest IK correction at the first contact differs by 0.015 degrees on the FBX
-//     walks, and the Z-up FBX wave's perceptual range C by 3e-4 (left out there);
+//     Open, not explained yet: happy's largest IK correction at the first contact differs by
+//     0.015 degrees on the FBX walks, and the Z-up FBX wave's perceptual range C by 3e-4 (left
+//     out there);
 // - the wave's skinned mesh comes through: vertex count, weights summing to 1, one material;
 // - the Khronos validator finds no error or warning in the outputs.
 
@@ -212,7 +209,7 @@ protected:
 };
 
 // The rolls read the facing the mapper measures in the rest pose (see the top of the file).
-const std::set<std::string> kBlenderFbxWalk{"head_roll_deg", "spine_roll_deg", "hand_distance",
+const std::set<std::string> kBlenderFbxWalk{"head_roll_deg", "spine_roll_deg",
                                             "max_correction_deg"};
 
 TEST_F(FbxConversionTest, BinaryFbxWalkInMetresYUpMatchesTheBvh) {
@@ -247,7 +244,7 @@ TEST_F(FbxConversionTest, MixamoNamedFbxWalkMapsByNameAndMatchesTheBvh) {
 
 TEST_F(FbxConversionTest, ColladaWalkMatchesTheBvhButForTheHead) {
   expectSameAs(test::sourceDir() / "samples/walk.bvh", "walk_m_zup.dae", "glb",
-               {"head_pitch_deg", "head_roll_deg", "head_pitch", "hand_distance"});
+               {"head_pitch_deg", "head_roll_deg", "head_pitch"});
 }
 
 TEST_F(FbxConversionTest, BinaryFbxWaveInMetresYUpMatchesTheGltf) {
