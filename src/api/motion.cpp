@@ -10,8 +10,8 @@
 #include "api/handles.hpp"
 #include "io/gltf_reader.hpp"
 #include "io/motion_reader.hpp"
-#include "pipeline/animation_names.hpp"
 #include "modify/dense_clip.hpp"
+#include "pipeline/animation_names.hpp"
 #include "pipeline/upright.hpp"
 
 namespace emotionize::api {
