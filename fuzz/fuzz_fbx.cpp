@@ -8,45 +8,14 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <string>
 
-#include <unistd.h>
-
+#include "file_input.hpp"
 #include "io/fbx_reader.hpp"
 
-namespace {
-
-const std::filesystem::path& fuzzFolder() {
-  static const std::filesystem::path folder = [] {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "emotionize-fuzz-fbx-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      std::abort();
-    }
-    return std::filesystem::path(pattern);
-  }();
-  return folder;
-}
-
-} // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::filesystem::path path = fuzzFolder() / "input.fbx";
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
-  emotionize::Result<emotionize::MotionFile> file = emotionize::readFbx(path);
-  if (file.ok()) {
-    for (const emotionize::Clip& clip : file->clips) {
-      if (clip.validate()) {
-        std::abort(); // the reader promised a valid clip
-      }
-    }
-  }
-  std::filesystem::remove(path);
+  emotionize::fuzz::readAsFile(data, size, "input.fbx", [](const std::filesystem::path& path) {
+    return emotionize::readFbx(path);
+  });
   return 0;
 }
